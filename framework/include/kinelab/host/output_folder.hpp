@@ -1,0 +1,55 @@
+#pragma once
+/// \file
+/// The run's output folder: every file is written atomically (temporary file in the same
+/// folder, then rename), names cannot leave the folder, and inputs are never overwritten.
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <iosfwd>
+#include <mutex>
+#include <string>
+#include <vector>
+
+namespace kinelab::host {
+
+/// A file the run wrote.
+struct ArtifactRecord {
+  std::filesystem::path path;   ///< relative to the output folder
+  std::string stage;            ///< stage id ("" for run.json itself)
+  std::string description;
+  std::uintmax_t bytes = 0;
+  std::string sha256;
+};
+
+/// The output folder of one run.
+class OutputFolder {
+ public:
+  /// Creates `dir` (and parents). `inputs` are files the run reads: writing over any of
+  /// them is refused. Throws kinelab::Error when the folder cannot be made.
+  OutputFolder(std::filesystem::path dir, std::vector<std::filesystem::path> inputs);
+
+  const std::filesystem::path& dir() const { return dir_; }
+
+  /// Writes `relative_name` atomically with `write` filling a stream; returns the final path.
+  std::filesystem::path write(const std::string& relative_name, const std::string& stage,
+                              const std::string& description, const std::function<void(std::ostream&)>& write);
+  /// Writes `relative_name` atomically with `write` given a temporary path to fill.
+  std::filesystem::path write_file(const std::string& relative_name, const std::string& stage,
+                                   const std::string& description,
+                                   const std::function<void(const std::filesystem::path&)>& write);
+  /// Every artifact written so far, in order.
+  std::vector<ArtifactRecord> artifacts() const;
+
+ private:
+  std::filesystem::path target_for(const std::string& relative_name) const;
+  std::filesystem::path dir_;
+  std::vector<std::filesystem::path> inputs_;
+  mutable std::mutex mutex_;
+  std::vector<ArtifactRecord> artifacts_;
+};
+
+/// Writes `text` to `file` atomically (temporary file beside it, flush, rename).
+void write_file_atomically(const std::filesystem::path& file, const std::string& text);
+
+}  // namespace kinelab::host

@@ -1,0 +1,72 @@
+#pragma once
+/// \file
+/// A pipeline config file as written (schema checked, nothing resolved against plugins yet).
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <kinelab/value.hpp>
+
+#include "kinelab/host/config_error.hpp"
+
+namespace kinelab::host {
+
+/// The schema version this host reads (`kinelab: 1`).
+inline constexpr int kConfigSchemaVersion = 1;
+
+/// A reference to another stage in `inputs:`.
+struct InputRef {
+  std::string stage;        ///< stage id
+  SourceLocation where;     ///< where it was written
+};
+
+/// One entry of `stages:`.
+struct StageConfig {
+  std::string id;                   ///< unique stage id
+  std::string use;                  ///< plugin name
+  Value with;                       ///< parameters as written (a map, possibly empty)
+  std::vector<InputRef> inputs;     ///< stage ids whose outputs feed this stage
+  SourceLocation where;             ///< the stage's `id`/first key
+  SourceLocation use_where;         ///< the `use:` value
+  SourceLocation with_where;        ///< the `with:` map (or the stage when absent)
+  /// Parameters set from the command line (--set id.param=value): name -> origin text.
+  std::vector<std::pair<std::string, std::string>> overridden;
+};
+
+/// A parsed config.
+struct PipelineConfig {
+  std::filesystem::path file;        ///< absolute path of the config file
+  std::filesystem::path dir;         ///< its folder: relative paths are resolved against it
+  std::string text;                  ///< the file's bytes (hashed into run.json)
+  std::string name;                  ///< `name:`
+  std::string description;           ///< `description:`, may be empty
+  std::optional<std::filesystem::path> model;  ///< absolute path of the body model
+  SourceLocation model_where;
+  std::vector<std::filesystem::path> plugin_paths;  ///< absolute
+  std::vector<SourceLocation> plugin_path_where;
+  std::vector<StageConfig> stages;
+  /// Schema problems found while reading (unknown keys, duplicate ids, ...). The validator
+  /// reports them together with its own findings, so one run shows every problem.
+  std::vector<Diagnostic> problems;
+};
+
+/// A --set STAGE.PARAM=VALUE override.
+struct ParamOverride {
+  std::string stage;
+  std::string param;
+  std::string value_text;
+};
+
+/// Parses "STAGE.PARAM=VALUE"; throws ConfigError (origin "--set") when malformed.
+ParamOverride parse_override(const std::string& text);
+
+/// Reads and schema-checks a config: YAML syntax, required and unknown keys (with "did you
+/// mean"), key types, duplicate stage ids, the schema version. Applies `overrides`.
+/// Throws ConfigError when the file cannot be read or parsed as YAML; other schema problems
+/// are collected in PipelineConfig::problems (validate_pipeline reports them).
+PipelineConfig load_pipeline_config(const std::filesystem::path& file,
+                                    const std::vector<ParamOverride>& overrides = {});
+
+}  // namespace kinelab::host

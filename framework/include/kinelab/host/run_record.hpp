@@ -1,0 +1,22 @@
+#pragma once
+/// \file
+/// run.json: what ran, with which versions, on which config, for how long, writing what.
+
+#include <string>
+
+#include "kinelab/host/output_folder.hpp"
+#include "kinelab/host/pipeline_runner.hpp"
+
+namespace kinelab::host {
+
+/// The kinelab version string of this host.
+const char* host_version();
+
+/// The JSON text of run.json for `result`.
+std::string run_record_json(const ValidatedPipeline& pipeline, const RunResult& result, const OutputFolder& out,
+                            const std::string& started_utc);
+
+/// Current UTC time as "2026-12-13T05:17:59Z".
+std::string utc_now();
+
+}  // namespace kinelab::host

@@ -1,0 +1,383 @@
+#include "kinelab/host/cli.hpp"
+
+#include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <spdlog/sinks/ringbuffer_sink.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <kinelab/abi.hpp>
+
+#include "kinelab/host/config_error.hpp"
+#include "kinelab/host/output_folder.hpp"
+#include "kinelab/host/pipeline_config.hpp"
+#include "kinelab/host/pipeline_runner.hpp"
+#include "kinelab/host/pipeline_validator.hpp"
+#include "kinelab/host/plugin_describer.hpp"
+#include "kinelab/host/plugin_registry.hpp"
+#include "kinelab/host/run_record.hpp"
+#include "kinelab/host/suggest.hpp"
+
+namespace kinelab::host {
+namespace {
+
+constexpr const char* kMainHelp = R"(kinelab - three-dimensional analysis of human motion
+
+Usage:
+  kinelab run CONFIG [--out DIR] [--set STAGE.PARAM=VALUE]... [options]
+  kinelab validate CONFIG [--set STAGE.PARAM=VALUE]... [options]
+  kinelab plugins [--json] [--config CONFIG] [--plugin-path DIR]...
+  kinelab describe PLUGIN [--markdown | --json]
+  kinelab describe --all [--markdown | --json]
+  kinelab --version
+  kinelab COMMAND --help
+
+A pipeline config (YAML) lists stages; each stage uses a plugin (input sources,
+calibration, synchronisation, reconstruction, filters, metrics, renderers,
+exporters) and takes the outputs of the stages named in its inputs.
+
+Commands:
+  run        check a config, then run it, writing artifacts and run.json
+  validate   check a config completely without running anything
+  plugins    list the plugins found and the libraries refused
+  describe   show a plugin's inputs, outputs and parameters
+
+Plugins are found in the bundle next to the program (<bin>/../lib/kinelab/plugins),
+in the folders of KINELAB_PLUGIN_PATH (colon-separated), in a config's
+plugin_paths: (relative to the config file) and in --plugin-path folders.
+Nothing is loaded from the current folder implicitly.
+
+Exit status: 0 success, 1 a stage failed, 2 usage or config error.
+Documentation: docs/ (config schema, plugin reference, writing a plugin).
+)";
+
+constexpr const char* kRunHelp = R"(Usage: kinelab run CONFIG [options]
+
+Checks CONFIG completely (as 'validate' does), then runs its stages in order.
+Every file is written atomically (temporary file, then rename) into the output
+folder, with run.json (versions, config hash, stages with timings, artifacts)
+and run.log. A stage may not write over an input of the run.
+
+Options:
+  --out DIR                 output folder (default: out/<name>/ in the current folder)
+  --set STAGE.PARAM=VALUE   override a parameter, e.g. --set filter.cutoff_hz=8
+                            (VALUE is YAML: 8, true, [1, 2], text); repeatable
+  --threads N               threads a stage may use (default: all cores)
+  --plugin-path DIR         also load plugins from DIR; repeatable
+  --quiet                   only warnings and errors on the terminal
+  --verbose                 debug messages too
+  -h, --help                this help
+
+Exit status: 0 success, 1 a stage failed, 2 usage or config error.
+)";
+
+constexpr const char* kValidateHelp = R"(Usage: kinelab validate CONFIG [options]
+
+Checks CONFIG without running anything: YAML syntax, unknown keys (with a
+"did you mean"), unknown plugins, parameter types and ranges, required
+parameters, missing or mistyped inputs, duplicate stage ids, cycles, the body
+model, and each plugin's own checks of its parameters. Every problem is printed
+as FILE:LINE:COLUMN: error: MESSAGE.
+
+Options:
+  --set STAGE.PARAM=VALUE   override a parameter (as for run); repeatable
+  --plugin-path DIR         also load plugins from DIR; repeatable
+  -h, --help                this help
+
+Exit status: 0 valid, 2 not valid or usage error.
+)";
+
+constexpr const char* kPluginsHelp = R"(Usage: kinelab plugins [options]
+
+Lists every plugin found (name, version, kind, summary, library) and every
+library that was found but refused, with the reason (wrong ABI, missing
+factory, throwing constructor, duplicate name, ...).
+
+Options:
+  --json                    machine-readable output
+  --config CONFIG           also search the config's plugin_paths
+  --plugin-path DIR         also load plugins from DIR; repeatable
+  -h, --help                this help
+)";
+
+constexpr const char* kDescribeHelp = R"(Usage: kinelab describe PLUGIN [--markdown | --json]
+       kinelab describe --all [--markdown | --json]
+
+Shows a plugin's declaration: what it does, its inputs and outputs (data kinds),
+and every parameter with type, unit, range, default and meaning. The plugin
+reference in docs/plugins.md is 'kinelab describe --all --markdown'.
+
+Options:
+  --all                     every plugin
+  --markdown                Markdown output
+  --json                    JSON output
+  --plugin-path DIR         also load plugins from DIR; repeatable
+  -h, --help                this help
+)";
+
+struct Args {
+  std::string command;
+  std::vector<std::string> positional;
+  std::optional<std::string> out;
+  std::vector<std::string> sets;
+  std::vector<std::string> plugin_paths;
+  std::optional<std::string> config;
+  unsigned threads = 0;
+  bool help = false, json = false, markdown = false, all = false, quiet = false, verbose = false;
+};
+
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+const std::vector<std::string> kCommands{"run", "validate", "plugins", "describe"};
+
+Args parse_args(int argc, char** argv) {
+  Args a;
+  std::vector<std::string> v(argv + 1, argv + argc);
+  std::size_t i = 0;
+  auto need_value = [&](const std::string& opt) -> std::string {
+    if (i + 1 >= v.size()) throw UsageError(opt + " needs a value");
+    return v[++i];
+  };
+  for (; i < v.size(); ++i) {
+    const std::string& s = v[i];
+    if (s == "-h" || s == "--help") a.help = true;
+    else if (s == "--version") a.command = a.command.empty() ? "--version" : a.command;
+    else if (s == "--out") a.out = need_value(s);
+    else if (s == "--set") a.sets.push_back(need_value(s));
+    else if (s == "--plugin-path") a.plugin_paths.push_back(need_value(s));
+    else if (s == "--config") a.config = need_value(s);
+    else if (s == "--threads") {
+      const auto t = need_value(s);
+      try {
+        std::size_t used = 0;
+        const long n = std::stol(t, &used);
+        if (used != t.size() || n < 1 || n > 1024) throw std::invalid_argument(t);
+        a.threads = static_cast<unsigned>(n);
+      } catch (const std::exception&) {
+        throw UsageError("--threads needs a whole number from 1 to 1024, got '" + t + "'");
+      }
+    } else if (s == "--json") a.json = true;
+    else if (s == "--markdown") a.markdown = true;
+    else if (s == "--all") a.all = true;
+    else if (s == "--quiet") a.quiet = true;
+    else if (s == "--verbose") a.verbose = true;
+    else if (s.size() > 1 && s[0] == '-') {
+      const std::vector<std::string> opts{"--help", "--version", "--out", "--set", "--plugin-path", "--config",
+                                          "--threads", "--json", "--markdown", "--all", "--quiet", "--verbose"};
+      throw UsageError("unknown option '" + s + "'" + did_you_mean(s, opts));
+    } else if (a.command.empty()) a.command = s;
+    else a.positional.push_back(s);
+  }
+  return a;
+}
+
+std::shared_ptr<spdlog::logger> make_logger(const Args& a, std::shared_ptr<spdlog::sinks::ringbuffer_sink_mt>& ring) {
+  auto console = std::make_shared<spdlog::sinks::stderr_color_sink_mt>();
+  console->set_level(a.quiet ? spdlog::level::warn : a.verbose ? spdlog::level::debug : spdlog::level::info);
+  ring = std::make_shared<spdlog::sinks::ringbuffer_sink_mt>(100000);
+  ring->set_level(spdlog::level::debug);
+  auto log = std::make_shared<spdlog::logger>("kinelab", spdlog::sinks_init_list{console, ring});
+  log->set_level(spdlog::level::debug);
+  log->set_pattern("[%H:%M:%S.%e] [%^%l%$] %v");
+  return log;
+}
+
+void scan_all(PluginRegistry& registry, const Args& a, const std::vector<std::filesystem::path>& config_paths) {
+  for (const auto& sp : PluginRegistry::default_search_paths()) registry.scan(sp);
+  for (const auto& p : config_paths) registry.scan({p, SearchOrigin::config});
+  for (const auto& p : a.plugin_paths) registry.scan({std::filesystem::absolute(p), SearchOrigin::command_line});
+}
+
+void print_diagnostics(const ConfigError& e) {
+  for (const auto& d : e.diagnostics()) std::cerr << d.text() << "\n";
+}
+
+void warn_refused(const PluginRegistry& registry) {
+  for (const auto& r : registry.refused()) std::cerr << "warning: " << r.text() << "\n";
+}
+
+std::string require_config(const Args& a) {
+  if (a.positional.empty()) throw UsageError("'" + a.command + "' needs a CONFIG file");
+  if (a.positional.size() > 1) throw UsageError("'" + a.command + "' takes one CONFIG, got '" + a.positional[1] + "' too");
+  return a.positional[0];
+}
+
+/// Loads, scans and validates; prints diagnostics and returns nullopt on config errors.
+std::optional<ValidatedPipeline> load_and_validate(const Args& a, PluginRegistry& registry) {
+  const auto file = require_config(a);
+  try {
+    std::vector<ParamOverride> overrides;
+    for (const auto& s : a.sets) overrides.push_back(parse_override(s));
+    PipelineConfig cfg = load_pipeline_config(file, overrides);
+    scan_all(registry, a, cfg.plugin_paths);
+    warn_refused(registry);
+    return validate_pipeline(std::move(cfg), registry);
+  } catch (const ConfigError& e) {
+    print_diagnostics(e);
+    return std::nullopt;
+  }
+}
+
+int cmd_validate(const Args& a) {
+  PluginRegistry registry;
+  auto p = load_and_validate(a, registry);
+  if (!p) return kExitUsage;
+  std::cout << p->config.file.string() << ": valid (" << p->stages.size() << " stages: ";
+  for (std::size_t i = 0; i < p->stages.size(); ++i)
+    std::cout << (i ? " -> " : "") << p->stages[i].config->id;
+  std::cout << ")\n";
+  return kExitOk;
+}
+
+int cmd_run(const Args& a) {
+  PluginRegistry registry;
+  std::shared_ptr<spdlog::sinks::ringbuffer_sink_mt> ring;
+  auto log = make_logger(a, ring);
+  auto pipeline = load_and_validate(a, registry);
+  if (!pipeline) return kExitUsage;
+  const std::filesystem::path out_dir = a.out ? std::filesystem::path(*a.out) : std::filesystem::path("out") / pipeline->config.name;
+  std::unique_ptr<OutputFolder> out;
+  try {
+    out = std::make_unique<OutputFolder>(out_dir, pipeline->input_files);
+    for (const auto& input : pipeline->input_files)
+      if (std::filesystem::weakly_canonical(input).parent_path() == out->dir() &&
+          std::filesystem::weakly_canonical(input).filename() == "run.json")
+        throw Error("refusing to use " + out->dir().string() + " as the output folder: its run.json is an input of this run");
+  } catch (const std::exception& e) {
+    std::cerr << "kinelab: error: " << e.what() << "\n";
+    return kExitUsage;
+  }
+  const auto started = utc_now();
+  log->info("running {} ({} stages) into {}", pipeline->config.file.string(), pipeline->stages.size(), out->dir().string());
+  RunResult result = run_pipeline(*pipeline, *out, RunOptions{a.threads}, log);
+  if (!result.ok) log->error("{}", result.error);
+  try {
+    std::string log_text;
+    for (const auto& line : ring->last_formatted()) log_text += line;
+    out->write("run.log", "", "the run's log", [&](std::ostream& s) { s << log_text; });
+    write_file_atomically(out->dir() / "run.json", run_record_json(*pipeline, result, *out, started));
+  } catch (const std::exception& e) {
+    std::cerr << "kinelab: error: cannot write run.json: " << e.what() << "\n";
+    return kExitStageFailed;
+  }
+  if (!result.ok) {
+    std::cerr << "kinelab: error: " << result.error << "\n";
+    return kExitStageFailed;
+  }
+  std::cout << "done in " << result.duration_s << " s; results in " << out->dir().string() << "\n";
+  for (const auto& art : out->artifacts()) std::cout << "  " << art.path.string() << "\n";
+  std::cout << "  run.json\n";
+  return kExitOk;
+}
+
+int cmd_plugins(const Args& a) {
+  if (!a.positional.empty()) throw UsageError("'plugins' takes no arguments (use --config CONFIG for a config's plugin_paths)");
+  PluginRegistry registry;
+  std::vector<std::filesystem::path> config_paths;
+  if (a.config) {
+    try {
+      config_paths = load_pipeline_config(*a.config).plugin_paths;
+    } catch (const ConfigError& e) {
+      print_diagnostics(e);
+      return kExitUsage;
+    }
+  }
+  scan_all(registry, a, config_paths);
+  if (a.json) {
+    std::cout << plugins_json(registry);
+    return kExitOk;
+  }
+  for (const auto* p : registry.plugins())
+    std::cout << p->info().name << " " << p->info().version << "  [" << to_string(p->info().kind) << "]  "
+              << p->info().summary << "\n    " << p->file.string() << "\n";
+  if (registry.plugins().empty()) std::cout << "no plugins found\n";
+  if (!registry.refused().empty()) {
+    std::cout << "\nrefused:\n";
+    for (const auto& r : registry.refused()) std::cout << "  " << r.text() << "\n";
+  }
+  std::cout << "\nsearched:\n";
+  for (const auto& s : registry.searched()) std::cout << "  " << s.dir.string() << "  [" << to_string(s.origin) << "]\n";
+  return kExitOk;
+}
+
+int cmd_describe(const Args& a) {
+  PluginRegistry registry;
+  scan_all(registry, a, {});
+  if (a.markdown && a.json) throw UsageError("choose one of --markdown and --json");
+  if (a.all) {
+    if (!a.positional.empty()) throw UsageError("--all takes no plugin name");
+    if (a.markdown) {
+      std::cout << reference_markdown(registry.plugins());
+    } else {
+      for (const auto* p : registry.plugins()) std::cout << (a.json ? describe_json(*p) : describe_text(*p) + "\n");
+    }
+    return kExitOk;
+  }
+  if (a.positional.size() != 1) throw UsageError("'describe' needs one PLUGIN name (or --all)");
+  const auto& name = a.positional[0];
+  const LoadedPlugin* p = registry.find(name);
+  if (!p) {
+    if (auto c = registry.conflict(name)) {
+      std::cerr << "kinelab: error: plugin '" << name << "' is provided by two libraries, " << c->first.string()
+                << " and " << c->second.string() << "; both are refused\n";
+    } else {
+      std::cerr << "kinelab: error: unknown plugin '" << name << "'" << did_you_mean(name, registry.names())
+                << "; 'kinelab plugins' lists the available plugins\n";
+    }
+    return kExitUsage;
+  }
+  std::cout << (a.markdown ? describe_markdown(p->info()) : a.json ? describe_json(*p) : describe_text(*p));
+  return kExitOk;
+}
+
+}  // namespace
+
+int run_cli(int argc, char** argv) {
+  Args a;
+  try {
+    a = parse_args(argc, argv);
+    if (a.command == "--version") {
+      std::cout << "kinelab " << host_version() << " (" << describe_abi(current_abi_record()) << ")\n";
+      return kExitOk;
+    }
+    if (a.command.empty()) {
+      std::cout << kMainHelp;
+      return a.help ? kExitOk : kExitUsage;
+    }
+    if (a.command == "help") {
+      std::cout << kMainHelp;
+      return kExitOk;
+    }
+    if (a.help) {
+      if (a.command == "run") std::cout << kRunHelp;
+      else if (a.command == "validate") std::cout << kValidateHelp;
+      else if (a.command == "plugins") std::cout << kPluginsHelp;
+      else if (a.command == "describe") std::cout << kDescribeHelp;
+      else throw UsageError("unknown command '" + a.command + "'" + did_you_mean(a.command, kCommands));
+      return kExitOk;
+    }
+    if (a.command == "run") return cmd_run(a);
+    if (a.command == "validate") return cmd_validate(a);
+    if (a.command == "plugins") return cmd_plugins(a);
+    if (a.command == "describe") return cmd_describe(a);
+    throw UsageError("unknown command '" + a.command + "'" + did_you_mean(a.command, kCommands) +
+                     "; see 'kinelab --help'");
+  } catch (const UsageError& e) {
+    std::cerr << "kinelab: error: " << e.what() << "\n";
+    return kExitUsage;
+  } catch (const ConfigError& e) {
+    print_diagnostics(e);
+    return kExitUsage;
+  } catch (const std::exception& e) {
+    std::cerr << "kinelab: error: " << e.what() << "\n";
+    return kExitStageFailed;
+  }
+}
+
+}  // namespace kinelab::host

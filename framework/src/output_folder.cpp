@@ -1,0 +1,114 @@
+#include "kinelab/host/output_folder.hpp"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <fstream>
+
+#include <kinelab/error.hpp>
+
+#include "kinelab/host/sha256.hpp"
+
+namespace kinelab::host {
+namespace {
+
+std::filesystem::path temp_beside(const std::filesystem::path& target) {
+  static std::atomic<unsigned> counter{0};
+  return target.parent_path() /
+         ("." + target.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+}
+
+void commit(const std::filesystem::path& temp, const std::filesystem::path& target) {
+  std::error_code ec;
+  std::filesystem::rename(temp, target, ec);
+  if (ec) {
+    std::filesystem::remove(temp, ec);
+    throw Error("cannot move the finished file into place at " + target.string() + ": " + ec.message());
+  }
+}
+
+}  // namespace
+
+void write_file_atomically(const std::filesystem::path& file, const std::string& text) {
+  const auto temp = temp_beside(file);
+  {
+    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+    out << text;
+    out.flush();
+    if (!out) {
+      std::error_code ec;
+      std::filesystem::remove(temp, ec);
+      throw Error("cannot write " + file.string());
+    }
+  }
+  commit(temp, file);
+}
+
+OutputFolder::OutputFolder(std::filesystem::path dir, std::vector<std::filesystem::path> inputs) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir))
+    throw Error("cannot create the output folder " + dir.string() + (ec ? ": " + ec.message() : ""));
+  dir_ = std::filesystem::canonical(dir);
+  for (auto& i : inputs) inputs_.push_back(std::filesystem::weakly_canonical(i, ec));
+}
+
+std::filesystem::path OutputFolder::target_for(const std::string& relative_name) const {
+  const std::filesystem::path rel(relative_name);
+  if (relative_name.empty() || rel.is_absolute())
+    throw Error("artifact name '" + relative_name + "' must be a relative file name inside the output folder");
+  for (const auto& part : rel)
+    if (part == "..") throw Error("artifact name '" + relative_name + "' must not leave the output folder ('..')");
+  const auto target = std::filesystem::weakly_canonical(dir_ / rel);
+  for (const auto& input : inputs_)
+    if (target == input)
+      throw Error("refusing to write " + target.string() + ": it is an input of this run; choose another --out folder");
+  return target;
+}
+
+std::filesystem::path OutputFolder::write(const std::string& relative_name, const std::string& stage,
+                                          const std::string& description,
+                                          const std::function<void(std::ostream&)>& writer) {
+  return write_file(relative_name, stage, description, [&](const std::filesystem::path& temp) {
+    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+    if (!out) throw Error("cannot create " + temp.string());
+    writer(out);
+    out.flush();
+    if (!out) throw Error("writing " + temp.string() + " failed (disk full?)");
+  });
+}
+
+std::filesystem::path OutputFolder::write_file(const std::string& relative_name, const std::string& stage,
+                                               const std::string& description,
+                                               const std::function<void(const std::filesystem::path&)>& writer) {
+  const auto target = target_for(relative_name);
+  std::error_code ec;
+  std::filesystem::create_directories(target.parent_path(), ec);
+  const auto temp = temp_beside(target);
+  try {
+    writer(temp);
+  } catch (...) {
+    std::filesystem::remove(temp, ec);
+    throw;
+  }
+  if (!std::filesystem::is_regular_file(temp)) throw Error("the writer of " + relative_name + " wrote no file");
+  commit(temp, target);
+  ArtifactRecord rec{std::filesystem::relative(target, dir_), stage, description,
+                     std::filesystem::file_size(target, ec), sha256_file(target)};
+  std::lock_guard lock(mutex_);
+  // Writing the same name twice replaces the earlier record.
+  for (auto& a : artifacts_)
+    if (a.path == rec.path) {
+      a = rec;
+      return target;
+    }
+  artifacts_.push_back(std::move(rec));
+  return target;
+}
+
+std::vector<ArtifactRecord> OutputFolder::artifacts() const {
+  std::lock_guard lock(mutex_);
+  return artifacts_;
+}
+
+}  // namespace kinelab::host

@@ -1,0 +1,228 @@
+#include "kinelab/host/pipeline_config.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "kinelab/host/suggest.hpp"
+#include "kinelab/host/yaml_value.hpp"
+
+namespace kinelab::host {
+namespace {
+
+const std::vector<std::string> kTopKeys{"kinelab", "name", "description", "model", "plugin_paths", "stages"};
+const std::vector<std::string> kStageKeys{"id", "use", "with", "inputs"};
+
+class ConfigReader {
+ public:
+  ConfigReader(PipelineConfig& cfg, DiagnosticSink& sink) : cfg_(cfg), sink_(sink) {}
+
+  SourceLocation at(const Value& v) const { return location_of(v, cfg_.file); }
+
+  void check_keys(const Value& map, const std::vector<std::string>& allowed, const std::string& where) {
+    for (const auto& [k, v] : map.as_map())
+      if (std::find(allowed.begin(), allowed.end(), k) == allowed.end())
+        sink_.error(key_location(map, k), "unknown key '" + k + "' in " + where + did_you_mean(k, allowed) +
+                                              "; allowed: " + join(allowed));
+  }
+
+  // Keys have no Value of their own; point at the value (same line for block maps).
+  SourceLocation key_location(const Value& map, const std::string& key) const {
+    const Value* v = map.find(key);
+    if (v && v->key_line > 0) return {cfg_.file, v->key_line, v->key_column, {}};
+    return v ? at(*v) : at(map);
+  }
+
+  std::optional<std::string> string_field(const Value& map, const std::string& key, const std::string& where,
+                                          bool required) {
+    const Value* v = map.find(key);
+    if (!v) {
+      if (required) sink_.error(at(map), "missing required key '" + key + "' in " + where);
+      return std::nullopt;
+    }
+    if (!v->is_string()) {
+      sink_.error(at(*v), "'" + key + "' must be a string, got " + Value::type_name(v->type()) + " " + v->to_text());
+      return std::nullopt;
+    }
+    return v->as_string();
+  }
+
+  static std::string join(const std::vector<std::string>& items) {
+    std::string out;
+    for (const auto& i : items) out += (out.empty() ? "" : ", ") + i;
+    return out;
+  }
+
+  void read(const Value& root) {
+    if (!root.is_map()) {
+      sink_.error(at(root), "a pipeline config must be a map with keys kinelab, name, stages");
+      return;
+    }
+    check_keys(root, kTopKeys, "the config");
+    const Value* version = root.find("kinelab");
+    if (!version) {
+      sink_.error(at(root), "missing required key 'kinelab' (the schema version; write 'kinelab: 1')");
+    } else if (!version->is_integer() || version->as_integer() != kConfigSchemaVersion) {
+      sink_.error(at(*version), "unsupported schema version " + version->to_text() + "; this kinelab reads 'kinelab: " +
+                                    std::to_string(kConfigSchemaVersion) + "'");
+    }
+    if (auto name = string_field(root, "name", "the config", true)) {
+      static const std::regex name_re(R"([A-Za-z0-9][A-Za-z0-9_.-]*)");
+      if (!std::regex_match(*name, name_re))
+        sink_.error(at(*root.find("name")), "name '" + *name +
+                                                "' must be a plain folder name (letters, digits, '_', '-', '.')");
+      else
+        cfg_.name = *name;
+    }
+    if (auto d = string_field(root, "description", "the config", false)) cfg_.description = *d;
+    if (auto model = string_field(root, "model", "the config", false)) {
+      cfg_.model = std::filesystem::weakly_canonical(cfg_.dir / *model);
+      cfg_.model_where = at(*root.find("model"));
+    }
+    if (const Value* paths = root.find("plugin_paths")) {
+      if (!paths->is_list()) {
+        sink_.error(at(*paths), "'plugin_paths' must be a list of folders");
+      } else {
+        for (const auto& p : paths->as_list()) {
+          if (!p.is_string()) {
+            sink_.error(at(p), "plugin_paths entries must be strings, got " + p.to_text());
+            continue;
+          }
+          cfg_.plugin_paths.push_back(std::filesystem::weakly_canonical(cfg_.dir / p.as_string()));
+          cfg_.plugin_path_where.push_back(at(p));
+        }
+      }
+    }
+    const Value* stages = root.find("stages");
+    if (!stages) {
+      sink_.error(at(root), "missing required key 'stages' (a list of stages with id and use)");
+      return;
+    }
+    if (!stages->is_list() || stages->as_list().empty()) {
+      sink_.error(at(*stages), "'stages' must be a non-empty list of stages");
+      return;
+    }
+    for (const auto& s : stages->as_list()) read_stage(s);
+  }
+
+  void read_stage(const Value& s) {
+    if (!s.is_map()) {
+      sink_.error(at(s), "each stage must be a map with 'id' and 'use', got " + s.to_text());
+      return;
+    }
+    check_keys(s, kStageKeys, "a stage");
+    StageConfig st;
+    st.where = at(s);
+    auto id = string_field(s, "id", "a stage", true);
+    auto use = string_field(s, "use", "stage '" + id.value_or("?") + "'", true);
+    if (id) {
+      static const std::regex id_re(R"([A-Za-z_][A-Za-z0-9_-]*)");
+      if (!std::regex_match(*id, id_re)) {
+        sink_.error(at(*s.find("id")), "stage id '" + *id + "' must start with a letter and contain only letters, digits, '_' and '-'");
+      }
+      for (const auto& other : cfg_.stages)
+        if (other.id == *id)
+          sink_.error(at(*s.find("id")), "duplicate stage id '" + *id + "' (first at line " +
+                                            std::to_string(other.where.line) + ")");
+      st.id = *id;
+    }
+    if (use) {
+      st.use = *use;
+      st.use_where = at(*s.find("use"));
+    }
+    st.with_where = st.where;
+    if (const Value* with = s.find("with")) {
+      if (with->is_null()) {
+        st.with = Value(Value::Map{});
+      } else if (!with->is_map()) {
+        sink_.error(at(*with), "'with' must be a map of parameters, got " + with->to_text());
+      } else {
+        st.with = *with;
+        st.with_where = at(*with);
+      }
+    } else {
+      st.with = Value(Value::Map{});
+    }
+    if (const Value* inputs = s.find("inputs")) {
+      if (inputs->is_string()) {
+        st.inputs.push_back({inputs->as_string(), at(*inputs)});
+      } else if (!inputs->is_list()) {
+        sink_.error(at(*inputs), "'inputs' must be a list of stage ids, got " + inputs->to_text());
+      } else {
+        for (const auto& i : inputs->as_list()) {
+          if (!i.is_string()) {
+            sink_.error(at(i), "'inputs' entries must be stage ids, got " + i.to_text());
+            continue;
+          }
+          st.inputs.push_back({i.as_string(), at(i)});
+        }
+      }
+    }
+    cfg_.stages.push_back(std::move(st));
+  }
+
+ private:
+  PipelineConfig& cfg_;
+  DiagnosticSink& sink_;
+};
+
+void apply_override(PipelineConfig& cfg, const ParamOverride& o, DiagnosticSink& sink) {
+  const std::string origin = "--set " + o.stage + "." + o.param;
+  std::vector<std::string> ids;
+  for (auto& st : cfg.stages) {
+    ids.push_back(st.id);
+    if (st.id != o.stage) continue;
+    Value v = parse_yaml_scalar(o.value_text, origin);
+    Value::Map map = st.with.is_map() ? st.with.as_map() : Value::Map{};
+    bool replaced = false;
+    for (auto& [k, existing] : map)
+      if (k == o.param) {
+        existing = v;
+        replaced = true;
+      }
+    if (!replaced) map.emplace_back(o.param, v);
+    const int line = st.with.line, column = st.with.column;
+    st.with = Value(std::move(map));
+    st.with.line = line;
+    st.with.column = column;
+    st.overridden.emplace_back(o.param, origin);
+    return;
+  }
+  sink.error({{}, 0, 0, origin}, "no stage '" + o.stage + "' in " + cfg.file.string() + did_you_mean(o.stage, ids));
+}
+
+}  // namespace
+
+ParamOverride parse_override(const std::string& text) {
+  const auto eq = text.find('=');
+  const auto dot = text.find('.');
+  if (eq == std::string::npos || dot == std::string::npos || dot > eq || dot == 0 || dot + 1 == eq)
+    throw ConfigError({{}, 0, 0, "--set " + text}, "expected STAGE.PARAM=VALUE, e.g. --set filter.cutoff_hz=8");
+  return {text.substr(0, dot), text.substr(dot + 1, eq - dot - 1), text.substr(eq + 1)};
+}
+
+PipelineConfig load_pipeline_config(const std::filesystem::path& file, const std::vector<ParamOverride>& overrides) {
+  PipelineConfig cfg;
+  std::error_code ec;
+  cfg.file = std::filesystem::absolute(file, ec);
+  cfg.file = std::filesystem::weakly_canonical(cfg.file, ec);
+  cfg.dir = cfg.file.parent_path();
+  if (!std::filesystem::is_regular_file(cfg.file))
+    throw ConfigError({cfg.file, 0, 0, {}}, "no such config file");
+  {
+    std::ifstream in(cfg.file, std::ios::binary);
+    if (!in) throw ConfigError({cfg.file, 0, 0, {}}, "cannot read the config file");
+    std::ostringstream s;
+    s << in.rdbuf();
+    cfg.text = s.str();
+  }
+  const Value root = parse_yaml(cfg.text, cfg.file);
+  DiagnosticSink sink;
+  ConfigReader(cfg, sink).read(root);
+  for (const auto& o : overrides) apply_override(cfg, o, sink);
+  cfg.problems = sink.diagnostics();
+  return cfg;
+}
+
+}  // namespace kinelab::host

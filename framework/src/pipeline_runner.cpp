@@ -1,0 +1,151 @@
+#include "kinelab/host/pipeline_runner.hpp"
+
+#include <chrono>
+#include <map>
+#include <sstream>
+#include <thread>
+
+namespace kinelab::host {
+namespace {
+
+/// The host's Logger for one stage: messages go to the host's sinks, prefixed with the id.
+class StageLogger final : public Logger {
+ public:
+  StageLogger(std::shared_ptr<spdlog::logger> log, std::string id) : log_(std::move(log)), id_(std::move(id)) {}
+  void log(LogLevel level, std::string_view message) override {
+    const auto lvl = level == LogLevel::debug  ? spdlog::level::debug
+                     : level == LogLevel::warn  ? spdlog::level::warn
+                     : level == LogLevel::error ? spdlog::level::err
+                                                : spdlog::level::info;
+    log_->log(lvl, "[{}] {}", id_, message);
+  }
+
+ private:
+  std::shared_ptr<spdlog::logger> log_;
+  std::string id_;
+};
+
+class HostStageContext final : public StageContext {
+ public:
+  HostStageContext(std::string id, const BodyModel* model, unsigned threads, OutputFolder& out,
+                   std::shared_ptr<spdlog::logger> log)
+      : id_(std::move(id)), model_(model), threads_(threads), out_(out), logger_(std::move(log), id_) {}
+  const std::string& stage_id() const override { return id_; }
+  Logger& log() override { return logger_; }
+  const BodyModel* model() const override { return model_; }
+  unsigned threads() const override { return threads_; }
+  std::filesystem::path write_artifact(const std::string& name, const std::string& description,
+                                       const std::function<void(std::ostream&)>& write) override {
+    return out_.write(name, id_, description, write);
+  }
+  std::filesystem::path write_artifact_file(const std::string& name, const std::string& description,
+                                            const std::function<void(const std::filesystem::path&)>& write) override {
+    return out_.write_file(name, id_, description, write);
+  }
+
+ private:
+  std::string id_;
+  const BodyModel* model_;
+  unsigned threads_;
+  OutputFolder& out_;
+  StageLogger logger_;
+};
+
+std::string check_outputs(const PluginInfo& info, const Outputs& outputs) {
+  std::map<std::string, int> counts;
+  for (const auto& [port, data] : outputs.items()) {
+    auto spec = std::find_if(info.outputs.begin(), info.outputs.end(), [&](const PortSpec& p) { return p.name == port; });
+    if (spec == info.outputs.end()) return "it returned data on undeclared output port '" + port + "'";
+    if (kind_of(data) != spec->kind)
+      return "it returned " + std::string(to_string(kind_of(data))) + " on output port '" + port + "', declared " +
+             std::string(to_string(spec->kind));
+    const bool null = std::visit([](const auto& p) { return p == nullptr; }, data);
+    if (null) return "it returned a null value on output port '" + port + "'";
+    ++counts[port];
+  }
+  for (const auto& spec : info.outputs) {
+    const int n = counts[spec.name];
+    if (spec.count == Multiplicity::one && n != 1)
+      return "it returned " + std::to_string(n) + " values on output port '" + spec.name + "', declared exactly one";
+    if (spec.count == Multiplicity::optional && n > 1)
+      return "it returned " + std::to_string(n) + " values on output port '" + spec.name + "', declared at most one";
+  }
+  return {};
+}
+
+}  // namespace
+
+std::string summarize(const Data& data) {
+  std::ostringstream s;
+  std::visit(
+      [&](const auto& p) {
+        using T = std::decay_t<decltype(*p)>;
+        s << to_string(data_kind_v<T>);
+        if constexpr (std::is_same_v<T, Points2D>)
+          s << " '" << p->camera << "': " << p->frames() << " frames x " << p->landmark_count() << " landmarks at "
+            << p->fps << " Hz";
+        else if constexpr (std::is_same_v<T, Points3D>)
+          s << ": " << p->frames() << " frames x " << p->landmark_count() << " landmarks at " << p->fps << " Hz";
+        else if constexpr (std::is_same_v<T, CameraSet>)
+          s << ": " << p->cameras.size() << " cameras";
+        else if constexpr (std::is_same_v<T, SeriesSet>)
+          s << ": " << p->series.size() << " series x " << p->frames() << " samples at " << p->fps << " Hz";
+        else if constexpr (std::is_same_v<T, EventList>)
+          s << ": " << p->events.size() << " events";
+      },
+      data);
+  return s.str();
+}
+
+RunResult run_pipeline(const ValidatedPipeline& pipeline, OutputFolder& out, const RunOptions& options,
+                       const std::shared_ptr<spdlog::logger>& log) {
+  using clock = std::chrono::steady_clock;
+  RunResult result;
+  const auto run_start = clock::now();
+  const unsigned threads = options.threads ? options.threads : std::max(1u, std::thread::hardware_concurrency());
+  // Outputs of every stage that ran, kept until the run ends (later stages may use them).
+  std::map<std::string, Outputs> produced;
+  for (const auto& vs : pipeline.stages) {
+    const PluginInfo& info = vs.plugin->info();
+    StageRecord rec{vs.config->id, info.name, info.version, vs.plugin->file, 0.0, false, {}, {}};
+    Inputs inputs;
+    for (const auto& ref : vs.config->inputs)
+      for (const auto& [port, data] : produced.at(ref.stage).items()) {
+        auto route = vs.port_for_kind.find(kind_of(data));
+        if (route != vs.port_for_kind.end()) inputs.add(route->second, data);  // shares, never copies
+      }
+    HostStageContext ctx(vs.config->id, pipeline.model.get(), threads, out, log);
+    log->info("stage '{}' ({}) ...", vs.config->id, info.name);
+    const auto start = clock::now();
+    std::string failure;
+    Outputs outputs;
+    // The plugin boundary: everything a plugin throws is turned into a message here, while
+    // its library is loaded.
+    try {
+      outputs = vs.stage->run(inputs, ctx);
+      failure = check_outputs(info, outputs);
+    } catch (const std::exception& e) {
+      failure = e.what();
+    } catch (...) {
+      failure = "a non-standard exception was thrown";
+    }
+    rec.duration_s = std::chrono::duration<double>(clock::now() - start).count();
+    if (!failure.empty()) {
+      rec.error = failure;
+      result.error = "stage '" + vs.config->id + "' (" + info.name + ") failed: " + failure;
+      result.stages.push_back(rec);
+      result.duration_s = std::chrono::duration<double>(clock::now() - run_start).count();
+      return result;
+    }
+    for (const auto& [port, data] : outputs.items()) rec.outputs.push_back(port + ": " + summarize(data));
+    rec.ok = true;
+    log->info("stage '{}' done in {:.3f} s", vs.config->id, rec.duration_s);
+    result.stages.push_back(rec);
+    produced.emplace(vs.config->id, std::move(outputs));
+  }
+  result.ok = true;
+  result.duration_s = std::chrono::duration<double>(clock::now() - run_start).count();
+  return result;
+}
+
+}  // namespace kinelab::host

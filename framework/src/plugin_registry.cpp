@@ -1,0 +1,216 @@
+#include "kinelab/host/plugin_registry.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <cstring>
+#include <regex>
+#include <set>
+
+#include <boost/dll/shared_library.hpp>
+#include <boost/dll/runtime_symbol_info.hpp>
+
+#include "kinelab/host/param_checker.hpp"
+
+namespace kinelab::host {
+namespace {
+
+bool is_plugin_file(const std::filesystem::path& p) {
+  const auto name = p.filename().string();
+  return name.rfind("kinelab-", 0) == 0 && p.extension() == ".so";
+}
+
+}  // namespace
+
+const char* to_string(SearchOrigin origin) {
+  switch (origin) {
+    case SearchOrigin::invalid: return "invalid";
+    case SearchOrigin::bundle: return "bundle";
+    case SearchOrigin::environment: return "KINELAB_PLUGIN_PATH";
+    case SearchOrigin::config: return "config plugin_paths";
+    case SearchOrigin::command_line: return "--plugin-path";
+  }
+  return "invalid";
+}
+
+PluginRegistry::PluginRegistry() = default;
+
+PluginRegistry::~PluginRegistry() {
+  // Plugins first, then libraries: a plugin's destructor lives in its library.
+  plugins_.clear();
+}
+
+std::vector<SearchPath> PluginRegistry::default_search_paths() {
+  std::vector<SearchPath> out;
+  std::error_code ec;
+  const auto exe = boost::dll::program_location(ec);
+  if (!ec) out.push_back({exe.parent_path().parent_path() / "lib" / "kinelab" / "plugins", SearchOrigin::bundle});
+  if (const char* env = std::getenv("KINELAB_PLUGIN_PATH")) {
+    std::string s(env);
+    std::size_t start = 0;
+    while (start <= s.size()) {
+      const auto end = s.find(':', start);
+      const auto part = s.substr(start, end == std::string::npos ? std::string::npos : end - start);
+      // Empty entries are skipped: an empty entry must not mean "the current directory".
+      if (!part.empty()) out.push_back({std::filesystem::absolute(part), SearchOrigin::environment});
+      if (end == std::string::npos) break;
+      start = end + 1;
+    }
+  }
+  return out;
+}
+
+void PluginRegistry::scan(const SearchPath& path) {
+  searched_.push_back(path);
+  std::error_code ec;
+  if (!std::filesystem::is_directory(path.dir, ec)) {
+    if (path.origin == SearchOrigin::config || path.origin == SearchOrigin::command_line ||
+        path.origin == SearchOrigin::environment)
+      refused_.push_back({path.dir, std::string("plugin folder from ") + to_string(path.origin) + " does not exist"});
+    return;
+  }
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(path.dir, ec))
+    if (entry.is_regular_file() && is_plugin_file(entry.path())) files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+  for (const auto& f : files) load(f, path.origin);
+}
+
+void PluginRegistry::load(const std::filesystem::path& file_in, SearchOrigin origin) {
+  std::error_code fec;
+  const auto file = std::filesystem::weakly_canonical(file_in, fec);
+  // The same folder listed twice (bundle and KINELAB_PLUGIN_PATH) is not a duplicate.
+  if (std::find(loaded_files_.begin(), loaded_files_.end(), file) != loaded_files_.end()) return;
+  loaded_files_.push_back(file);
+
+  auto lib = std::make_shared<boost::dll::shared_library>();
+  boost::dll::fs::error_code ec;
+  lib->load(file, ec, boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local);
+  if (ec) {
+    refused_.push_back({file, "cannot load the library: " + ec.message()});
+    return;
+  }
+  // 1. The ABI record, before anything in the library is called.
+  if (!lib->has("kinelab_abi")) {
+    refused_.push_back({file, "no kinelab_abi record (not built with KINELAB_PLUGIN from the kinelab SDK)"});
+    return;
+  }
+  const auto& raw = lib->get<const AbiRecord>("kinelab_abi");
+  // Only the first two fields are guaranteed in every record version.
+  if (raw.magic != kAbiMagic) {
+    refused_.push_back({file, "its kinelab_abi record has a wrong magic number (not a kinelab plugin)"});
+    return;
+  }
+  AbiRecord record{};
+  std::memcpy(&record, &raw, std::min<std::size_t>(sizeof record, raw.record_size));
+  if (auto why = abi_mismatch(record, current_abi_record())) {
+    refused_.push_back({file, *why});
+    return;
+  }
+  // 2. The factory.
+  if (!lib->has("kinelab_create_plugin")) {
+    refused_.push_back({file, "no kinelab_create_plugin factory (use KINELAB_PLUGIN(YourPlugin) in one source file)"});
+    return;
+  }
+  std::unique_ptr<Plugin> raw_plugin;
+  try {
+    auto& factory = lib->get_alias<PluginFactory>("kinelab_create_plugin");
+    raw_plugin = factory();
+  } catch (const std::exception& e) {
+    refused_.push_back({file, std::string("its plugin constructor threw: ") + e.what()});
+    return;
+  } catch (...) {
+    refused_.push_back({file, "its plugin constructor threw a non-standard exception"});
+    return;
+  }
+  if (!raw_plugin) {
+    refused_.push_back({file, "its factory returned no plugin"});
+    return;
+  }
+  // The deleter holds the library: the plugin can never outlive its code.
+  std::shared_ptr<const Plugin> plugin(raw_plugin.release(), [lib](const Plugin* p) { delete p; });
+  std::vector<std::string> problems;
+  try {
+    problems = check_declaration(plugin->info());
+  } catch (const std::exception& e) {
+    problems.push_back(std::string("info() threw: ") + e.what());
+  }
+  if (!problems.empty()) {
+    std::string all;
+    for (const auto& p : problems) all += (all.empty() ? "" : "; ") + p;
+    refused_.push_back({file, "invalid plugin declaration: " + all});
+    return;
+  }
+  const std::string name = plugin->info().name;
+  if (auto c = conflicts_.find(name); c != conflicts_.end()) {
+    refused_.push_back({file, "plugin '" + name + "' is also provided by " + c->second.first.string() + " and " +
+                                  c->second.second.string()});
+    return;
+  }
+  if (auto existing = plugins_.find(name); existing != plugins_.end()) {
+    conflicts_[name] = {existing->second.file, file};
+    refused_.push_back({file, "duplicate plugin name '" + name + "': also provided by " +
+                                  existing->second.file.string() + "; both are refused, remove one"});
+    plugins_.erase(existing);
+    return;
+  }
+  plugins_.emplace(name, LoadedPlugin{std::move(plugin), lib, file, origin, record});
+}
+
+const LoadedPlugin* PluginRegistry::find(const std::string& name) const {
+  auto it = plugins_.find(name);
+  return it == plugins_.end() ? nullptr : &it->second;
+}
+
+std::optional<std::pair<std::filesystem::path, std::filesystem::path>> PluginRegistry::conflict(
+    const std::string& name) const {
+  auto it = conflicts_.find(name);
+  if (it == conflicts_.end()) return std::nullopt;
+  return it->second;
+}
+
+std::vector<const LoadedPlugin*> PluginRegistry::plugins() const {
+  std::vector<const LoadedPlugin*> out;
+  for (const auto& [n, p] : plugins_) out.push_back(&p);
+  return out;
+}
+
+std::vector<std::string> PluginRegistry::names() const {
+  std::vector<std::string> out;
+  for (const auto& [n, p] : plugins_) out.push_back(n);
+  return out;
+}
+
+std::vector<std::string> check_declaration(const PluginInfo& info) {
+  std::vector<std::string> problems;
+  static const std::regex name_re(R"([a-z][a-z0-9_]*\.[a-z][a-z0-9_]*)");
+  if (!std::regex_match(info.name, name_re))
+    problems.push_back("name '" + info.name + "' must be 'family.name' in lower case");
+  if (info.kind == PluginKind::invalid) problems.push_back("kind is not set");
+  if (info.version.empty()) problems.push_back("version is empty");
+  if (info.summary.empty()) problems.push_back("summary is empty");
+  std::set<std::string> seen;
+  for (const auto& p : info.params) {
+    if (!seen.insert(p.name).second) problems.push_back("parameter '" + p.name + "' declared twice");
+    if (p.type == ParamType::invalid) problems.push_back("parameter '" + p.name + "' has no type");
+    if (p.doc.empty()) problems.push_back("parameter '" + p.name + "' has no doc");
+    if (p.type == ParamType::choice && p.choices_.empty())
+      problems.push_back("choice parameter '" + p.name + "' lists no choices");
+    if (p.default_ && p.required_) problems.push_back("parameter '" + p.name + "' is required and has a default");
+    if (p.default_) {
+      if (auto why = check_param_value(p, *p.default_)) problems.push_back("default of '" + p.name + "': " + *why);
+    }
+  }
+  auto check_ports = [&](const std::vector<PortSpec>& ports, const char* what) {
+    std::set<std::string> names;
+    for (const auto& port : ports) {
+      if (!names.insert(port.name).second) problems.push_back(std::string(what) + " port '" + port.name + "' declared twice");
+      if (port.kind == DataKind::invalid) problems.push_back(std::string(what) + " port '" + port.name + "' has no data kind");
+      if (port.count == Multiplicity::invalid) problems.push_back(std::string(what) + " port '" + port.name + "' has no multiplicity");
+    }
+  };
+  check_ports(info.inputs, "input");
+  check_ports(info.outputs, "output");
+  return problems;
+}
+
+}  // namespace kinelab::host

@@ -1,0 +1,117 @@
+#include "kinelab/host/run_record.hpp"
+
+#include <ctime>
+
+#include <kinelab/abi.hpp>
+
+#include "kinelab/host/json_writer.hpp"
+#include "kinelab/host/sha256.hpp"
+
+namespace kinelab::host {
+
+const char* host_version() { return KINELAB_VERSION; }
+
+std::string utc_now() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+std::string run_record_json(const ValidatedPipeline& pipeline, const RunResult& result, const OutputFolder& out,
+                            const std::string& started_utc) {
+  JsonWriter j;
+  j.begin_object();
+  j.key("kinelab_version");
+  j.value(host_version());
+  j.key("sdk_abi");
+  j.value(describe_abi(current_abi_record()));
+  j.key("started_utc");
+  j.value(started_utc);
+  j.key("status");
+  j.value(result.ok ? "ok" : "failed");
+  if (!result.ok) {
+    j.key("error");
+    j.value(result.error);
+  }
+  j.key("duration_s");
+  j.value(result.duration_s);
+  j.key("config");
+  j.begin_object();
+  j.key("file");
+  j.value(pipeline.config.file.string());
+  j.key("name");
+  j.value(pipeline.config.name);
+  j.key("sha256");
+  j.value(sha256_hex(pipeline.config.text));
+  j.end_object();
+  if (pipeline.config.model) {
+    j.key("model");
+    j.begin_object();
+    j.key("file");
+    j.value(pipeline.config.model->string());
+    j.key("sha256");
+    j.value(sha256_file(*pipeline.config.model));
+    j.end_object();
+  }
+  j.key("stages");
+  j.begin_array();
+  for (const auto& s : result.stages) {
+    const ValidatedStage* vs = pipeline.find(s.id);
+    j.begin_object();
+    j.key("id");
+    j.value(s.id);
+    j.key("plugin");
+    j.value(s.plugin);
+    j.key("plugin_version");
+    j.value(s.plugin_version);
+    j.key("library");
+    j.value(s.library.string());
+    j.key("status");
+    j.value(s.ok ? "ok" : "failed");
+    if (!s.ok) {
+      j.key("error");
+      j.value(s.error);
+    }
+    j.key("duration_s");
+    j.value(s.duration_s);
+    if (vs) {
+      j.key("params");
+      j.begin_object();
+      for (const auto& [name, v] : vs->params.all()) {
+        j.key(name);
+        j.value(v.to_text());
+      }
+      j.end_object();
+    }
+    j.key("outputs");
+    j.begin_array();
+    for (const auto& o : s.outputs) j.value(o);
+    j.end_array();
+    j.end_object();
+  }
+  j.end_array();
+  j.key("artifacts");
+  j.begin_array();
+  for (const auto& a : out.artifacts()) {
+    j.begin_object();
+    j.key("path");
+    j.value(a.path.string());
+    j.key("stage");
+    j.value(a.stage);
+    j.key("description");
+    j.value(a.description);
+    j.key("bytes");
+    j.value(static_cast<std::int64_t>(a.bytes));
+    j.key("sha256");
+    j.value(a.sha256);
+    j.end_object();
+  }
+  j.end_array();
+  j.end_object();
+  return j.str();
+}
+
+}  // namespace kinelab::host

@@ -1,0 +1,38 @@
+# kinelab_add_plugin(<target> SOURCES <src>... [LIBRARIES <lib>...]
+#                    [OUTPUT_DIRECTORY <dir>] [INSTALL_DESTINATION <dir>])
+#
+# Builds a kinelab plugin: a MODULE library named kinelab-<target>.so, linked to
+# kinelab::sdk, with hidden symbol visibility (only the ABI record and the factory that
+# KINELAB_PLUGIN() exports are visible). The host loads files named kinelab-*.so.
+#
+# OUTPUT_DIRECTORY defaults to KINELAB_PLUGIN_OUTPUT_DIR when that variable is set.
+# INSTALL_DESTINATION, when given (or KINELAB_PLUGIN_INSTALL_DIR is set), installs it.
+function(kinelab_add_plugin target)
+  cmake_parse_arguments(ARG "" "OUTPUT_DIRECTORY;INSTALL_DESTINATION" "SOURCES;LIBRARIES" ${ARGN})
+  if(NOT ARG_SOURCES)
+    message(FATAL_ERROR "kinelab_add_plugin(${target}): SOURCES is required")
+  endif()
+  add_library(${target} MODULE ${ARG_SOURCES})
+  target_link_libraries(${target} PRIVATE kinelab::sdk ${ARG_LIBRARIES})
+  if(TARGET kinelab_warnings)
+    target_link_libraries(${target} PRIVATE kinelab_warnings)
+  endif()
+  set_target_properties(${target} PROPERTIES
+    PREFIX "kinelab-"
+    CXX_VISIBILITY_PRESET hidden
+    VISIBILITY_INLINES_HIDDEN ON)
+  if(NOT ARG_OUTPUT_DIRECTORY AND DEFINED KINELAB_PLUGIN_OUTPUT_DIR)
+    set(ARG_OUTPUT_DIRECTORY ${KINELAB_PLUGIN_OUTPUT_DIR})
+  endif()
+  if(ARG_OUTPUT_DIRECTORY)
+    set_target_properties(${target} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${ARG_OUTPUT_DIRECTORY})
+  endif()
+  if(NOT ARG_INSTALL_DESTINATION AND DEFINED KINELAB_PLUGIN_INSTALL_DIR)
+    set(ARG_INSTALL_DESTINATION ${KINELAB_PLUGIN_INSTALL_DIR})
+  endif()
+  if(ARG_INSTALL_DESTINATION)
+    # lib/kinelab/plugins -> lib, where libkinelab_sdk lives.
+    set_target_properties(${target} PROPERTIES INSTALL_RPATH "$ORIGIN/../..")
+    install(TARGETS ${target} LIBRARY DESTINATION ${ARG_INSTALL_DESTINATION})
+  endif()
+endfunction()

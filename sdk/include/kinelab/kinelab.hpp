@@ -1,0 +1,10 @@
+#pragma once
+/// \file
+/// Everything a plugin needs: include this one header.
+#include "kinelab/abi.hpp"
+#include "kinelab/data.hpp"
+#include "kinelab/data/body_model.hpp"
+#include "kinelab/error.hpp"
+#include "kinelab/params.hpp"
+#include "kinelab/plugin.hpp"
+#include "kinelab/value.hpp"

@@ -1,0 +1,191 @@
+#pragma once
+/// \file
+/// The plugin interface. A plugin library holds one plugin: a class derived from
+/// kinelab::Plugin, exported with KINELAB_PLUGIN(ClassName) in exactly one source file.
+/// See docs/writing-a-plugin.md and sdk/examples/segment_length/.
+
+#include <filesystem>
+#include <functional>
+#include <iosfwd>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <boost/config.hpp>
+#include <boost/dll/alias.hpp>
+
+#include "kinelab/abi.hpp"
+#include "kinelab/data.hpp"
+#include "kinelab/data/body_model.hpp"
+#include "kinelab/error.hpp"
+#include "kinelab/params.hpp"
+#include "kinelab/sdk_export.hpp"
+
+namespace kinelab {
+
+/// What a plugin does; decides where `kinelab plugins` lists it. Zero is "invalid".
+enum class PluginKind { invalid = 0, input, calibration, synchronisation, reconstruction,
+                        conditioning, metric, events, renderer, exporter };
+/// "input", "calibration", ... as users see it.
+KINELAB_SDK_EXPORT std::string_view to_string(PluginKind kind);
+
+/// How many values a port takes or gives.
+enum class Multiplicity { invalid = 0, one, optional, many };
+
+/// An input or output of a plugin.
+struct PortSpec {
+  std::string name;                   ///< e.g. "points", "calibration"
+  DataKind kind = DataKind::invalid;  ///< what it carries
+  Multiplicity count = Multiplicity::one;
+  std::string doc;                    ///< one line
+};
+
+/// Everything the host and the docs know about a plugin, declared once by the plugin.
+struct PluginInfo {
+  std::string name;     ///< "family.name", e.g. "reconstruct.dlt"
+  PluginKind kind = PluginKind::invalid;
+  std::string version;  ///< the plugin's own version, e.g. "1.0.0"
+  std::string summary;  ///< one line
+  std::string doc;      ///< longer description (Markdown), may be empty
+  std::vector<PortSpec> inputs;
+  std::vector<PortSpec> outputs;
+  std::vector<ParamSpec> params;
+  bool needs_model = false;  ///< the config must name a body model
+};
+
+/// The data delivered to a stage, by input port.
+class KINELAB_SDK_EXPORT Inputs {
+ public:
+  /// Values delivered to `port` (empty when none).
+  const std::vector<Data>& port(std::string_view name) const;
+  /// The single value of a `one` port; throws Error when absent.
+  template <class T> std::shared_ptr<const T> one(std::string_view name) const {
+    auto p = optional<T>(name);
+    if (!p) throw Error("input port '" + std::string(name) + "' received no data");
+    return p;
+  }
+  /// The value of an `optional` port, or nullptr.
+  template <class T> std::shared_ptr<const T> optional(std::string_view name) const {
+    for (const auto& d : port(name))
+      if (auto p = std::get_if<std::shared_ptr<const T>>(&d)) return *p;
+    return nullptr;
+  }
+  /// All values of a `many` port, in the order of the config's `inputs:`.
+  template <class T> std::vector<std::shared_ptr<const T>> all(std::string_view name) const {
+    std::vector<std::shared_ptr<const T>> out;
+    for (const auto& d : port(name))
+      if (auto p = std::get_if<std::shared_ptr<const T>>(&d)) out.push_back(*p);
+    return out;
+  }
+  /// Used by the host.
+  void add(const std::string& port, Data value);
+
+ private:
+  std::vector<std::pair<std::string, std::vector<Data>>> ports_;
+};
+
+/// What a stage gives, by output port.
+class KINELAB_SDK_EXPORT Outputs {
+ public:
+  /// Adds a value to output `port` (call several times for a `many` port).
+  template <class T> void add(const std::string& port, std::shared_ptr<const T> value) {
+    add_data(port, Data(std::move(value)));
+  }
+  template <class T> void add(const std::string& port, std::shared_ptr<T> value) {
+    add_data(port, Data(std::shared_ptr<const T>(std::move(value))));
+  }
+  void add_data(const std::string& port, Data value);
+  /// Everything added, in order.
+  const std::vector<std::pair<std::string, Data>>& items() const { return items_; }
+
+ private:
+  std::vector<std::pair<std::string, Data>> items_;
+};
+
+/// Log levels.
+enum class LogLevel { invalid = 0, debug, info, warn, error };
+
+/// The host's logger for one stage. The host owns the sinks (spdlog lives in the host only).
+class KINELAB_SDK_EXPORT Logger {
+ public:
+  virtual ~Logger();
+  virtual void log(LogLevel level, std::string_view message) = 0;
+  void debug(std::string_view m) { log(LogLevel::debug, m); }
+  void info(std::string_view m) { log(LogLevel::info, m); }
+  void warn(std::string_view m) { log(LogLevel::warn, m); }
+  void error(std::string_view m) { log(LogLevel::error, m); }
+};
+
+/// What the host gives a plugin when it builds a stage (at validation and before a run).
+struct StageSetup {
+  std::string stage_id;                 ///< the config's `id`
+  std::filesystem::path config_dir;     ///< folder of the config file
+  const BodyModel* model = nullptr;     ///< the config's body model, or nullptr
+};
+
+/// What the host gives a stage while it runs.
+class KINELAB_SDK_EXPORT StageContext {
+ public:
+  virtual ~StageContext();
+  /// The config's `id` of this stage.
+  virtual const std::string& stage_id() const = 0;
+  /// This stage's logger.
+  virtual Logger& log() = 0;
+  /// The config's body model, or nullptr.
+  virtual const BodyModel* model() const = 0;
+  /// Threads the stage may use (>= 1).
+  virtual unsigned threads() const = 0;
+  /// Writes `relative_name` in the output folder atomically (temporary file, then rename)
+  /// and records it as an artifact of this stage; returns the final path. Throws Error when
+  /// the name would leave the output folder or overwrite an input of the run.
+  virtual std::filesystem::path write_artifact(const std::string& relative_name,
+                                               const std::string& description,
+                                               const std::function<void(std::ostream&)>& write) = 0;
+  /// Same, for writers that need a file name (e.g. VTK's): `write` receives the temporary
+  /// path to write to; the host renames it when `write` returns.
+  virtual std::filesystem::path write_artifact_file(
+      const std::string& relative_name, const std::string& description,
+      const std::function<void(const std::filesystem::path& temp_path)>& write) = 0;
+};
+
+/// One configured stage of a pipeline.
+class KINELAB_SDK_EXPORT Stage {
+ public:
+  virtual ~Stage();
+  /// Runs the stage over its inputs. Throw DataError for bad data; the host reports it with
+  /// the stage id and plugin name and stops the run with exit status 1.
+  virtual Outputs run(const Inputs& inputs, StageContext& ctx) = 0;
+};
+
+/// A plugin: a declaration and a factory of stages.
+class KINELAB_SDK_EXPORT Plugin {
+ public:
+  virtual ~Plugin();
+  /// The declaration. Must return the same object every time.
+  virtual const PluginInfo& info() const = 0;
+  /// Builds a stage from parameters the host has checked against info().params. Throw
+  /// ParamError for what the declaration cannot express (e.g. a landmark the model lacks).
+  /// Called at `validate` time too, so do not read input files here.
+  virtual std::unique_ptr<Stage> create(const Params& params, const StageSetup& setup) const = 0;
+};
+
+/// Signature of the factory every plugin library exports under the alias
+/// `kinelab_create_plugin`.
+using PluginFactory = std::unique_ptr<Plugin>();
+
+}  // namespace kinelab
+
+/// Exports `PluginClass` (default-constructible, derived from kinelab::Plugin) from this
+/// library: the ABI record `kinelab_abi` and the factory alias `kinelab_create_plugin`.
+/// Use it once per plugin library, at global scope.
+#define KINELAB_PLUGIN(PluginClass)                                                        \
+  extern "C" BOOST_SYMBOL_EXPORT const ::kinelab::AbiRecord kinelab_abi;                   \
+  extern "C" BOOST_SYMBOL_EXPORT const ::kinelab::AbiRecord kinelab_abi =                  \
+      ::kinelab::current_abi_record();                                                     \
+  namespace kinelab_plugin_entry {                                                         \
+  inline std::unique_ptr<::kinelab::Plugin> create_plugin() {                              \
+    return std::make_unique<PluginClass>();                                                \
+  }                                                                                        \
+  }                                                                                        \
+  BOOST_DLL_ALIAS(kinelab_plugin_entry::create_plugin, kinelab_create_plugin)
