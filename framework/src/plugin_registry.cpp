@@ -1,5 +1,7 @@
 #include "kinelab/host/plugin_registry.hpp"
 
+#include <dlfcn.h>
+
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
@@ -86,7 +88,13 @@ void PluginRegistry::load(const std::filesystem::path& file_in, SearchOrigin ori
   boost::dll::fs::error_code ec;
   lib->load(file, ec, boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local);
   if (ec) {
-    refused_.push_back({file, "cannot load the library: " + ec.message()});
+    // Boost.DLL's error code does not carry dlerror()'s text (the undefined symbol, the
+    // missing dependency); ask the loader once more for it.
+    std::string why = ec.message();
+    ::dlerror();
+    if (void* h = ::dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL)) ::dlclose(h);
+    else if (const char* e = ::dlerror()) why = e;
+    refused_.push_back({file, "cannot load the library: " + why});
     return;
   }
   // 1. The ABI record, before anything in the library is called.
