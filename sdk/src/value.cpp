@@ -1,6 +1,8 @@
 #include "kinelab/value.hpp"
 
+#include <charconv>
 #include <cmath>
+#include <string_view>
 #include <sstream>
 
 #include "kinelab/error.hpp"
@@ -19,10 +21,10 @@ void write_text(std::ostringstream& out, const Value& v) {
     case Value::Type::boolean: out << (v.as_bool() ? "true" : "false"); break;
     case Value::Type::integer: out << v.as_integer(); break;
     case Value::Type::number: {
-      std::ostringstream n;
-      n.precision(17);
-      n << v.as_number();
-      out << n.str();
+      // Shortest text that reads back as the same double (0.3, not 0.29999999999999999).
+      char buf[32];
+      auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v.as_number());
+      out << std::string_view(buf, static_cast<std::size_t>(end - buf));
       break;
     }
     case Value::Type::string: out << v.as_string(); break;
