@@ -1,0 +1,130 @@
+// export.csv: writes 3D trajectories and time series as CSV files in the run's output
+// folder (through StageContext::write_artifact, atomically).
+//
+// Files, with `prefix` (default empty; may hold a folder, e.g. "csv/trial1_"):
+//   <prefix>points3d.csv            frame,time_s,<landmark>_X,<landmark>_Y,<landmark>_Z,...  (m)
+//   <prefix>points3d_residuals.csv  frame,time_s,<landmark>_residual_px,<landmark>_cameras,...
+//   <prefix>series.csv              frame,time_s,<series>,...   (one column per series)
+//   <prefix>series.json             units and descriptions of series.csv's columns
+// Series sets on different time bases (another fps) cannot share rows: the first time base
+// goes to series.csv, each further one to series_2.csv, series_3.csv, ... (each with its
+// JSON). Missing values are empty cells; numbers are written in the shortest form that
+// reads back to the same double (input.points3d reads the points file back exactly).
+#include <memory>
+#include <ostream>
+
+#include <kinelab/io/points3d_csv.hpp>
+#include <kinelab/io/series_csv.hpp>
+#include <kinelab/kinelab.hpp>
+
+namespace {
+
+class CsvExportStage final : public kinelab::Stage {
+ public:
+  CsvExportStage(std::string prefix, bool residuals) : prefix_(std::move(prefix)), residuals_(residuals) {}
+
+  kinelab::Outputs run(const kinelab::Inputs& inputs, kinelab::StageContext& ctx) override {
+    const auto points = inputs.optional<kinelab::Points3D>("points");
+    const auto series = inputs.all<kinelab::SeriesSet>("series");
+    if (!points && series.empty())
+      throw kinelab::DataError("export.csv received nothing to write; list a stage that gives Points3D or Series "
+                               "under `inputs:`");
+    if (points) {
+      ctx.write_artifact(prefix_ + "points3d.csv", "3D landmark positions (m)",
+                         [&](std::ostream& out) { kinelab::io::write_points3d_csv(out, *points, ctx.threads()); });
+      if (residuals_)
+        ctx.write_artifact(prefix_ + "points3d_residuals.csv", "reconstruction residual (px) and cameras used",
+                           [&](std::ostream& out) { kinelab::io::write_residuals_csv(out, *points, ctx.threads()); });
+      ctx.log().info("wrote " + std::to_string(points->landmark_count()) + " landmarks x " +
+                     std::to_string(points->frames()) + " frames");
+    }
+    if (!series.empty()) write_series(series, ctx);
+    return {};
+  }
+
+ private:
+  void write_series(const std::vector<std::shared_ptr<const kinelab::SeriesSet>>& series,
+                    kinelab::StageContext& ctx) const {
+    // Group the sets by time base, in input order.
+    std::vector<std::vector<const kinelab::SeriesSet*>> groups;
+    for (const auto& s : series) {
+      if (!(s->fps > 0.0)) throw kinelab::DataError("a series set has no frame rate (fps " + std::to_string(s->fps) + ")");
+      bool placed = false;
+      for (auto& g : groups)
+        if (kinelab::io::same_time_base(*g.front(), *s)) {
+          g.push_back(s.get());
+          placed = true;
+          break;
+        }
+      if (!placed) groups.push_back({s.get()});
+    }
+    // One name per column across a file.
+    for (const auto& g : groups) {
+      std::vector<std::string> names;
+      for (const auto* set : g)
+        for (const auto& info : set->series) {
+          for (const auto& n : names)
+            if (n == info.name)
+              throw kinelab::DataError("two inputs both give a series named '" + info.name +
+                                       "'; give the stages different `name`s");
+          names.push_back(info.name);
+        }
+    }
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+      const std::string base = prefix_ + (g == 0 ? "series" : "series_" + std::to_string(g + 1));
+      const std::string csv_name = base + ".csv";
+      const auto& sets = groups[g];
+      ctx.write_artifact(csv_name, "time series", [&](std::ostream& out) { kinelab::io::write_series_csv(out, sets); });
+      const std::string file_only = std::filesystem::path(csv_name).filename().string();
+      ctx.write_artifact(base + ".json", "units and descriptions of " + csv_name,
+                         [&](std::ostream& out) { kinelab::io::write_series_json(out, sets, file_only); });
+      std::size_t columns = 0;
+      for (const auto* s : sets) columns += s->series.size();
+      ctx.log().info("wrote " + std::to_string(columns) + " series to " + csv_name + " (" +
+                     std::to_string(sets.front()->fps) + " Hz)");
+    }
+  }
+
+  std::string prefix_;
+  bool residuals_;
+};
+
+class CsvExportPlugin final : public kinelab::Plugin {
+ public:
+  const kinelab::PluginInfo& info() const override {
+    using kinelab::ParamSpec;
+    static const kinelab::PluginInfo info{
+        .name = "export.csv",
+        .kind = kinelab::PluginKind::exporter,
+        .version = "1.0.0",
+        .summary = "Writes 3D trajectories, residuals and time series as CSV files",
+        .doc = "Writes, in the run's output folder: `<prefix>points3d.csv` "
+               "(`frame,time_s,<landmark>_X,<landmark>_Y,<landmark>_Z`, metres), `<prefix>points3d_residuals.csv` "
+               "(`frame,time_s,<landmark>_residual_px,<landmark>_cameras`), `<prefix>series.csv` "
+               "(`frame,time_s,<series>...`, one column per series) and `<prefix>series.json` (each column's "
+               "unit and description). Series on another time base go to `series_2.csv`, ... Missing values "
+               "are empty cells; numbers use the shortest form that reads back exactly (input.points3d reads "
+               "the points file back).",
+        .inputs = {{"points", kinelab::DataKind::points3d, kinelab::Multiplicity::optional, "3D trajectories"},
+                   {"series", kinelab::DataKind::series, kinelab::Multiplicity::many, "time series"}},
+        .outputs = {},
+        .params = {ParamSpec::string("prefix",
+                                     "Prefix of the file names in the output folder; may name a folder, e.g. "
+                                     "csv/trial1_")
+                       .def(""),
+                   ParamSpec::boolean("residuals", "Also write <prefix>points3d_residuals.csv").def(true)},
+    };
+    return info;
+  }
+
+  std::unique_ptr<kinelab::Stage> create(const kinelab::Params& params, const kinelab::StageSetup&) const override {
+    const auto& prefix = params.string("prefix");
+    if (!prefix.empty() && (prefix.front() == '/' || prefix.find("..") != std::string::npos))
+      throw kinelab::ParamError("prefix", "prefix '" + prefix + "' must stay inside the output folder (no leading / or ..)");
+    return std::make_unique<CsvExportStage>(prefix, params.boolean("residuals"));
+  }
+};
+
+}  // namespace
+
+KINELAB_PLUGIN(CsvExportPlugin)

@@ -1,0 +1,169 @@
+// sync.spline: puts several cameras' Points2D on one time base and one frame rate with
+// natural cubic splines (the paper, section 2: "2台のカメラから得られた身体各部位の2次元座標は，
+// 指定されたフレームで同期され，フィルムスピードが異なる場合は，スプライン補間により指定された
+// フィルムスピードに統一され").
+//
+// Time base: t = 0 at the sync event. Frame f of a camera whose frame `sync_frames[camera]`
+// shows the event is at t = (f − sync_frame) / fps. The common base has samples
+// k = first..last at t = k / rate, where [first, last] covers the union of the cameras'
+// recorded spans (from the earliest first frame to the latest last frame), so no camera's
+// data is cut; samples outside a camera's own span are missing for that camera. Every
+// output Points2D has fps = rate, first_frame = first (the sample number k; 0 is the sync
+// event) and t0_s = first / rate.
+//
+// Per camera, landmark and coordinate, runs of digitized frames joined across gaps of at
+// most `max_gap` frames (the camera's own frames) get one natural cubic spline with knots
+// at the camera's frames; it is evaluated at the samples between the run's first and last
+// digitized frame. A longer gap is never bridged and nothing is extrapolated.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <memory>
+
+#include <kinelab/kinelab.hpp>
+
+#include "rate_unification.hpp"
+
+namespace {
+
+std::string number_text(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.10g", v);
+  return buffer;
+}
+
+class SyncStage final : public kinelab::Stage {
+ public:
+  SyncStage(std::vector<std::pair<std::string, double>> sync_frames, double rate_hz, std::int64_t max_gap)
+      : sync_frames_(std::move(sync_frames)), rate_hz_(rate_hz), max_gap_(max_gap) {}
+
+  kinelab::Outputs run(const kinelab::Inputs& inputs, kinelab::StageContext& ctx) override {
+    const auto cameras = inputs.all<kinelab::Points2D>("points");
+    if (cameras.empty())
+      throw kinelab::DataError("sync.spline received no Points2D; list the input stages under `inputs:`");
+    std::vector<double> sync(cameras.size());
+    for (std::size_t i = 0; i < cameras.size(); ++i) {
+      const auto& c = *cameras[i];
+      for (std::size_t j = 0; j < i; ++j)
+        if (cameras[j]->camera == c.camera)
+          throw kinelab::DataError("two inputs are both camera '" + c.camera +
+                                   "'; every camera must have its own name");
+      if (!(c.fps > 0.0) || !std::isfinite(c.fps))
+        throw kinelab::DataError("camera '" + c.camera + "' has no valid frame rate (fps " + number_text(c.fps) + ")");
+      const auto it = std::find_if(sync_frames_.begin(), sync_frames_.end(),
+                                   [&](const auto& e) { return e.first == c.camera; });
+      if (it == sync_frames_.end())
+        throw kinelab::DataError("camera '" + c.camera + "' has no entry in sync_frames; add `" + c.camera +
+                                 ": <frame that shows the sync event>`");
+      sync[i] = it->second;
+    }
+    for (const auto& [name, frame] : sync_frames_) {
+      bool found = false;
+      for (const auto& c : cameras) found = found || c->camera == name;
+      if (!found) {
+        std::string list;
+        for (const auto& c : cameras) list += (list.empty() ? "'" : ", '") + c->camera + "'";
+        throw kinelab::DataError("sync_frames names camera '" + name + "', which is not among the inputs (" + list + ")");
+      }
+    }
+
+    double rate = rate_hz_;
+    if (!(rate > 0.0))
+      for (const auto& c : cameras) rate = std::max(rate, c->fps);
+
+    // Union of the recorded spans, and whether they overlap at all.
+    double t_begin = std::numeric_limits<double>::infinity(), t_end = -t_begin;
+    double overlap_begin = -t_begin, overlap_end = t_begin;
+    for (std::size_t i = 0; i < cameras.size(); ++i) {
+      const auto& c = *cameras[i];
+      if (c.frames() == 0) continue;
+      const double b = kinelab_sync::row_time_s(c, sync[i], 0.0);
+      const double e = kinelab_sync::row_time_s(c, sync[i], static_cast<double>(c.frames() - 1));
+      t_begin = std::min(t_begin, b);
+      t_end = std::max(t_end, e);
+      overlap_begin = std::max(overlap_begin, b);
+      overlap_end = std::min(overlap_end, e);
+    }
+    if (!(t_end >= t_begin)) throw kinelab::DataError("sync.spline: every input camera has 0 frames");
+    if (overlap_end < overlap_begin)
+      ctx.log().warn("the cameras' recorded spans do not overlap in time (check sync_frames): no sample has data "
+                     "from every camera");
+    const auto base = kinelab_sync::time_base_for(t_begin, t_end, rate);
+
+    kinelab::Outputs out;
+    for (std::size_t i = 0; i < cameras.size(); ++i) {
+      kinelab_sync::ResampleReport report;
+      auto resampled = std::make_shared<kinelab::Points2D>(
+          kinelab_sync::resample(*cameras[i], sync[i], base, max_gap_, ctx.threads(), report));
+      ctx.log().info("camera '" + cameras[i]->camera + "' (" + number_text(cameras[i]->fps) + " Hz, sync frame " +
+                     number_text(sync[i]) + ") -> " + number_text(rate) + " Hz, samples " +
+                     std::to_string(base.first_k) + ".." + std::to_string(base.last_k) + ": " +
+                     std::to_string(report.interpolated) + " points, " + std::to_string(report.missing) + " missing");
+      out.add("points", std::move(resampled));
+    }
+    return out;
+  }
+
+ private:
+  std::vector<std::pair<std::string, double>> sync_frames_;
+  double rate_hz_;
+  std::int64_t max_gap_;
+};
+
+class SyncPlugin final : public kinelab::Plugin {
+ public:
+  const kinelab::PluginInfo& info() const override {
+    using kinelab::ParamSpec;
+    static const kinelab::PluginInfo info{
+        .name = "sync.spline",
+        .kind = kinelab::PluginKind::synchronisation,
+        .version = "1.0.0",
+        .summary = "Synchronises cameras on a sync event and unifies their frame rates with cubic splines",
+        .doc = "Puts every camera on one time base: t = 0 at the sync event, frame f of a camera at "
+               "(f - sync_frame) / fps. The common base has samples k at t = k / rate covering the union of "
+               "the cameras' recorded spans; samples outside a camera's span are missing for it. Each "
+               "camera's landmarks are resampled with natural cubic splines (the paper's method), one per "
+               "coordinate over each run of digitized frames; runs separated by at most `max_gap` missing "
+               "frames are joined, longer gaps stay missing and nothing is extrapolated. A sample that falls "
+               "on a camera frame keeps that frame's value exactly. Outputs have fps = rate and "
+               "first_frame = the first sample number k (k = 0 is the sync event).",
+        .inputs = {{"points", kinelab::DataKind::points2d, kinelab::Multiplicity::many,
+                    "each camera's image coordinates (one Points2D per camera)"}},
+        .outputs = {{"points", kinelab::DataKind::points2d, kinelab::Multiplicity::many,
+                     "each camera's image coordinates on the common time base, in input order"}},
+        .params = {ParamSpec::number_map("sync_frames",
+                                         "Camera -> the frame number in which that camera sees the sync event "
+                                         "(may be fractional)")
+                       .unit("frames")
+                       .required(),
+                   ParamSpec::number("rate", "Frame rate of the common time base (default: the highest camera rate)")
+                       .unit("Hz")
+                       .min(1e-9),
+                   ParamSpec::integer("max_gap",
+                                      "Longest run of missing frames (of each camera) bridged by the spline; "
+                                      "longer gaps stay missing")
+                       .unit("frames")
+                       .min(0)
+                       .def(10)},
+    };
+    return info;
+  }
+
+  std::unique_ptr<kinelab::Stage> create(const kinelab::Params& params, const kinelab::StageSetup&) const override {
+    auto sync_frames = params.number_map("sync_frames");
+    if (sync_frames.empty())
+      throw kinelab::ParamError("sync_frames", "sync_frames is empty; give every camera's sync frame, e.g. "
+                                               "{left: 120, right: 85}");
+    for (std::size_t i = 0; i < sync_frames.size(); ++i)
+      for (std::size_t j = 0; j < i; ++j)
+        if (sync_frames[i].first == sync_frames[j].first)
+          throw kinelab::ParamError("sync_frames", "camera '" + sync_frames[i].first + "' is listed twice");
+    const double rate = params.has("rate") ? params.number("rate") : 0.0;
+    return std::make_unique<SyncStage>(std::move(sync_frames), rate, params.integer("max_gap"));
+  }
+};
+
+}  // namespace
+
+KINELAB_PLUGIN(SyncPlugin)

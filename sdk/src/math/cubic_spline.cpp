@@ -1,0 +1,143 @@
+#include "kinelab/math/cubic_spline.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "kinelab/error.hpp"
+
+namespace kinelab::math {
+
+void NaturalCubicSpline::fit(std::span<const double> t, std::span<const double> y) {
+  const std::size_t n = t.size();
+  if (y.size() != n)
+    throw Error("NaturalCubicSpline: " + std::to_string(n) + " knots but " + std::to_string(y.size()) + " values");
+  if (n < 2) throw Error("NaturalCubicSpline: needs at least 2 knots, got " + std::to_string(n));
+  for (std::size_t i = 0; i + 1 < n; ++i)
+    if (!(t[i + 1] > t[i]))
+      throw Error("NaturalCubicSpline: knots must increase (t[" + std::to_string(i + 1) + "] <= t[" +
+                  std::to_string(i) + "])");
+  t_.assign(t.begin(), t.end());
+  y_.assign(y.begin(), y.end());
+  factorise();
+  solve();
+}
+
+void NaturalCubicSpline::fit_on_knots_of(const NaturalCubicSpline& other, std::span<const double> y) {
+  if (other.t_.size() < 2) throw Error("NaturalCubicSpline::fit_on_knots_of: the other spline is not fitted");
+  if (y.size() != other.t_.size())
+    throw Error("NaturalCubicSpline::fit_on_knots_of: " + std::to_string(other.t_.size()) + " knots but " +
+                std::to_string(y.size()) + " values");
+  if (this != &other) {
+    t_ = other.t_;
+    inv_h_ = other.inv_h_;
+    sup_ = other.sup_;
+    inv_den_ = other.inv_den_;
+  }
+  y_.assign(y.begin(), y.end());
+  solve();
+}
+
+void NaturalCubicSpline::factorise() {
+  // Rows i = 1..n-2 of h_{i-1} M_{i-1} + 2(h_{i-1} + h_i) M_i + h_i M_{i+1} = r_i, with
+  // M_0 = M_{n-1} = 0 dropping the first sub- and the last super-diagonal term. Forward
+  // elimination depends on the knots only: c'_i = h_i / den_i, den_i = 2(h_{i-1} + h_i) - h_{i-1} c'_{i-1}.
+  const std::size_t n = t_.size();
+  inv_h_.resize(n - 1);
+  for (std::size_t i = 0; i + 1 < n; ++i) inv_h_[i] = 1.0 / (t_[i + 1] - t_[i]);
+  sup_.assign(n, 0.0);
+  inv_den_.assign(n, 0.0);
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    const double h_prev = t_[i] - t_[i - 1], h = t_[i + 1] - t_[i];
+    const double sub = (i == 1) ? 0.0 : h_prev;
+    const double inv = 1.0 / (2.0 * (h_prev + h) - sub * sup_[i - 1]);
+    inv_den_[i] = inv;
+    sup_[i] = (i + 2 == n) ? 0.0 : h * inv;
+  }
+}
+
+void NaturalCubicSpline::solve() {
+  const std::size_t n = t_.size();
+  m_.assign(n, 0.0);
+  if (n > 2) {  // n == 2: M_0 = M_1 = 0, the straight line
+    // Forward: d'_i = (r_i - h_{i-1} d'_{i-1}) / den_i; back: M_i = d'_i - c'_i M_{i+1}.
+    double slope_prev = (y_[1] - y_[0]) * inv_h_[0];
+    for (std::size_t i = 1; i + 1 < n; ++i) {
+      const double slope = (y_[i + 1] - y_[i]) * inv_h_[i];
+      const double sub = (i == 1) ? 0.0 : t_[i] - t_[i - 1];
+      m_[i] = (6.0 * (slope - slope_prev) - sub * m_[i - 1]) * inv_den_[i];
+      slope_prev = slope;
+    }
+    for (std::size_t i = n - 2; i >= 1; --i) {
+      m_[i] -= sup_[i] * m_[i + 1];
+      if (i == 1) break;
+    }
+  }
+  // Power form of every interval.
+  coef_.resize(3 * (n - 1));
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    const double h = t_[i + 1] - t_[i];
+    coef_[3 * i] = (y_[i + 1] - y_[i]) * inv_h_[i] - h * (2.0 * m_[i] + m_[i + 1]) / 6.0;
+    coef_[3 * i + 1] = 0.5 * m_[i];
+    coef_[3 * i + 2] = (m_[i + 1] - m_[i]) * inv_h_[i] / 6.0;
+  }
+}
+
+std::size_t NaturalCubicSpline::interval(double x) const {
+  const auto it = std::upper_bound(t_.begin(), t_.end(), x);
+  const auto idx = static_cast<std::size_t>(it - t_.begin());
+  if (idx == 0) return 0;
+  return std::min(idx - 1, t_.size() - 2);
+}
+
+double NaturalCubicSpline::value_in(std::size_t i, double x) const {
+  if (x == t_[i + 1]) return y_[i + 1];  // the last knot: exactly its value
+  const double d = x - t_[i];
+  const double* c = coef_.data() + 3 * i;
+  return y_[i] + d * (c[0] + d * (c[1] + d * c[2]));
+}
+
+double NaturalCubicSpline::operator()(double x) const {
+  if (t_.size() < 2) throw Error("NaturalCubicSpline: evaluated before fit");
+  return value_in(interval(x), x);
+}
+
+double NaturalCubicSpline::derivative(double x) const {
+  if (t_.size() < 2) throw Error("NaturalCubicSpline: evaluated before fit");
+  const std::size_t i = interval(x);
+  const double d = x - t_[i];
+  const double* c = coef_.data() + 3 * i;
+  return c[0] + d * (2.0 * c[1] + 3.0 * d * c[2]);
+}
+
+void NaturalCubicSpline::evaluate_sorted(std::span<const double> x, std::span<double> out) const {
+  if (t_.size() < 2) throw Error("NaturalCubicSpline: evaluated before fit");
+  if (out.size() != x.size())
+    throw Error("NaturalCubicSpline::evaluate_sorted: " + std::to_string(x.size()) + " points but " +
+                std::to_string(out.size()) + " outputs");
+  if (x.empty()) return;
+  std::size_t i = interval(x[0]);
+  const std::size_t last = t_.size() - 2;
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    while (i < last && x[k] >= t_[i + 1]) ++i;
+    out[k] = value_in(i, x[k]);
+  }
+}
+
+std::vector<SampleRun> bridge_gaps(const std::vector<SampleRun>& runs, Eigen::Index max_gap) {
+  std::vector<SampleRun> segments;
+  for (const auto& run : runs) {
+    if (!segments.empty() && max_gap > 0) {
+      auto& last = segments.back();
+      const Eigen::Index gap = run.begin - (last.begin + last.length);
+      if (gap <= max_gap) {
+        last.length = run.begin + run.length - last.begin;
+        continue;
+      }
+    }
+    segments.push_back(run);
+  }
+  return segments;
+}
+
+}  // namespace kinelab::math
