@@ -56,4 +56,4 @@ stages:
 
   - id: export
     use: export.csv
-    inputs: [filter, knee, thigh]
+    inputs: [filter, knee, thigh, contacts]

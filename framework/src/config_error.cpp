@@ -25,10 +25,16 @@ ConfigError::ConfigError(SourceLocation where, const std::string& message)
 void DiagnosticSink::throw_if_any() const {
   if (diagnostics_.empty()) return;
   auto sorted = diagnostics_;
-  std::stable_sort(sorted.begin(), sorted.end(), [](const Diagnostic& a, const Diagnostic& b) {
+  // Files in the order they were first mentioned (the config before the body model it
+  // names, so "cannot use body model X:" precedes X's own errors), not by path name.
+  std::vector<std::filesystem::path> files;
+  for (const auto& d : diagnostics_)
+    if (std::find(files.begin(), files.end(), d.where.file) == files.end()) files.push_back(d.where.file);
+  auto rank = [&](const std::filesystem::path& f) { return std::find(files.begin(), files.end(), f) - files.begin(); };
+  std::stable_sort(sorted.begin(), sorted.end(), [&](const Diagnostic& a, const Diagnostic& b) {
     // Command-line problems first, then by file and position.
     if (a.where.origin.empty() != b.where.origin.empty()) return !a.where.origin.empty();
-    if (a.where.file != b.where.file) return a.where.file < b.where.file;
+    if (a.where.file != b.where.file) return rank(a.where.file) < rank(b.where.file);
     if (a.where.line != b.where.line) return a.where.line < b.where.line;
     return a.where.column < b.where.column;
   });

@@ -71,7 +71,9 @@ class Validator {
       } else {
         std::string msg = "unknown plugin '" + st.use + "'" + did_you_mean(st.use, registry_.names());
         if (!registry_.refused().empty())
-          msg += "; " + std::to_string(registry_.refused().size()) + " plugin libraries were refused (see 'kinelab plugins')";
+          msg += "; " + std::to_string(registry_.refused().size()) +
+                 (registry_.refused().size() == 1 ? " plugin library was" : " plugin libraries were") +
+                 " refused (see 'kinelab plugins')";
         sink_.error(st.use_where, msg + "; 'kinelab plugins' lists the available plugins");
       }
       return vs;

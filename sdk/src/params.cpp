@@ -17,7 +17,7 @@ ParamSpec make(std::string name, ParamType type, std::string doc) {
 }
 
 std::string bound_text(double v) {
-  if (std::isinf(v)) return "inf";
+  if (std::isinf(v)) return v < 0 ? "-inf" : "inf";
   std::ostringstream s;
   s << v;
   return s.str();

@@ -6,13 +6,16 @@
 //   <prefix>points3d_residuals.csv  frame,time_s,<landmark>_residual_px,<landmark>_cameras,...
 //   <prefix>series.csv              frame,time_s,<series>,...   (one column per series)
 //   <prefix>series.json             units and descriptions of series.csv's columns
+//   <prefix>events.csv              time_s,event,detail   (every event of every input, in time order)
 // Series sets on different time bases (another fps) cannot share rows: the first time base
 // goes to series.csv, each further one to series_2.csv, series_3.csv, ... (each with its
 // JSON). Missing values are empty cells; numbers are written in the shortest form that
 // reads back to the same double (input.points3d reads the points file back exactly).
+#include <algorithm>
 #include <memory>
 #include <ostream>
 
+#include <kinelab/io/csv_writer.hpp>
 #include <kinelab/io/points3d_csv.hpp>
 #include <kinelab/io/series_csv.hpp>
 #include <kinelab/kinelab.hpp>
@@ -26,9 +29,10 @@ class CsvExportStage final : public kinelab::Stage {
   kinelab::Outputs run(const kinelab::Inputs& inputs, kinelab::StageContext& ctx) override {
     const auto points = inputs.optional<kinelab::Points3D>("points");
     const auto series = inputs.all<kinelab::SeriesSet>("series");
-    if (!points && series.empty())
-      throw kinelab::DataError("export.csv received nothing to write; list a stage that gives Points3D or Series "
-                               "under `inputs:`");
+    const auto events = inputs.all<kinelab::EventList>("events");
+    if (!points && series.empty() && events.empty())
+      throw kinelab::DataError("export.csv received nothing to write; list a stage that gives Points3D, Series "
+                               "or Events under `inputs:`");
     if (points) {
       ctx.write_artifact(prefix_ + "points3d.csv", "3D landmark positions (m)",
                          [&](std::ostream& out) { kinelab::io::write_points3d_csv(out, *points, ctx.threads()); });
@@ -39,10 +43,32 @@ class CsvExportStage final : public kinelab::Stage {
                      std::to_string(points->frames()) + " frames");
     }
     if (!series.empty()) write_series(series, ctx);
+    if (!events.empty()) write_events(events, ctx);
     return {};
   }
 
  private:
+  void write_events(const std::vector<std::shared_ptr<const kinelab::EventList>>& lists,
+                    kinelab::StageContext& ctx) const {
+    std::vector<const kinelab::Event*> all;
+    for (const auto& l : lists)
+      for (const auto& e : l->events) all.push_back(&e);
+    std::stable_sort(all.begin(), all.end(), [](const auto* a, const auto* b) { return a->time_s < b->time_s; });
+    ctx.write_artifact(prefix_ + "events.csv", "events (s)", [&](std::ostream& out) {
+      std::string text = "time_s,event,detail\n";
+      for (const auto* e : all) {
+        kinelab::io::append_number(text, e->time_s);
+        text += ',';
+        kinelab::io::append_cell_text(text, e->name);
+        text += ',';
+        kinelab::io::append_cell_text(text, e->detail);
+        text += '\n';
+      }
+      out << text;
+    });
+    ctx.log().info("wrote " + std::to_string(all.size()) + " events to " + prefix_ + "events.csv");
+  }
+
   void write_series(const std::vector<std::shared_ptr<const kinelab::SeriesSet>>& series,
                     kinelab::StageContext& ctx) const {
     // Group the sets by time base, in input order.
@@ -97,16 +123,17 @@ class CsvExportPlugin final : public kinelab::Plugin {
         .name = "export.csv",
         .kind = kinelab::PluginKind::exporter,
         .version = "1.0.0",
-        .summary = "Writes 3D trajectories, residuals and time series as CSV files",
+        .summary = "Writes 3D trajectories, residuals, time series and events as CSV files",
         .doc = "Writes, in the run's output folder: `<prefix>points3d.csv` "
                "(`frame,time_s,<landmark>_X,<landmark>_Y,<landmark>_Z`, metres), `<prefix>points3d_residuals.csv` "
                "(`frame,time_s,<landmark>_residual_px,<landmark>_cameras`), `<prefix>series.csv` "
                "(`frame,time_s,<series>...`, one column per series) and `<prefix>series.json` (each column's "
                "unit and description). Series on another time base go to `series_2.csv`, ... Missing values "
                "are empty cells; numbers use the shortest form that reads back exactly (input.points3d reads "
-               "the points file back).",
+               "the points file back). Events go to `<prefix>events.csv` (`time_s,event,detail`, in time order).",
         .inputs = {{"points", kinelab::DataKind::points3d, kinelab::Multiplicity::optional, "3D trajectories"},
-                   {"series", kinelab::DataKind::series, kinelab::Multiplicity::many, "time series"}},
+                   {"series", kinelab::DataKind::series, kinelab::Multiplicity::many, "time series"},
+                   {"events", kinelab::DataKind::events, kinelab::Multiplicity::many, "events such as takeoff and touchdown"}},
         .outputs = {},
         .params = {ParamSpec::string("prefix",
                                      "Prefix of the file names in the output folder; may name a folder, e.g. "

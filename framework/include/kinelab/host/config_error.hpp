@@ -47,7 +47,8 @@ class DiagnosticSink {
   bool empty() const { return diagnostics_.empty(); }
   /// Everything collected so far.
   const std::vector<Diagnostic>& diagnostics() const { return diagnostics_; }
-  /// Throws ConfigError when any error was collected, sorted by file, line and column.
+  /// Throws ConfigError when any error was collected: command-line problems first, then by
+  /// file (in the order files were first mentioned), line and column.
   void throw_if_any() const;
 
  private:

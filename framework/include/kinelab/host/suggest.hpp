@@ -7,7 +7,8 @@
 
 namespace kinelab::host {
 
-/// The candidate closest to `word` by edit distance, if it is close enough to be a likely
+/// The candidate closest to `word` by edit distance (an adjacent transposition counts as
+/// one edit), if it is close enough to be a likely
 /// typo (distance <= max(1, length/3)); empty otherwise.
 std::string closest_match(const std::string& word, const std::vector<std::string>& candidates);
 

@@ -1,0 +1,134 @@
+// OutputFolder: names stay inside the folder, inputs are never overwritten, files appear
+// atomically (no temporary left behind, even when a writer throws), records hold bytes and hash.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include <kinelab/error.hpp>
+
+#include "host_test_helpers.hpp"
+#include "kinelab/host/output_folder.hpp"
+
+namespace {
+
+using kinelab::host::OutputFolder;
+using kinelab::test::TempDir;
+namespace th = kinelab::test::host;
+
+std::string error_of(OutputFolder& out, const std::string& name) {
+  try {
+    out.write(name, "s", "d", [](std::ostream& s) { s << "x"; });
+  } catch (const kinelab::Error& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+bool has_temporaries(const std::filesystem::path& dir) {
+  for (const auto& f : th::files_under(dir))
+    if (std::filesystem::path(f).filename().string().front() == '.' && f.find(".tmp-") != std::string::npos) return true;
+  return false;
+}
+
+TEST(HostOutputFolder, RefusesNamesLeavingTheFolder) {
+  TempDir dir;
+  OutputFolder out(dir / "out", {});
+  EXPECT_EQ(error_of(out, "../escape.txt"), "artifact name '../escape.txt' must not leave the output folder ('..')");
+  EXPECT_EQ(error_of(out, "sub/../../escape.txt"),
+            "artifact name 'sub/../../escape.txt' must not leave the output folder ('..')");
+  EXPECT_EQ(error_of(out, (dir / "abs.txt").string()),
+            "artifact name '" + (dir / "abs.txt").string() + "' must be a relative file name inside the output folder");
+  EXPECT_EQ(error_of(out, ""), "artifact name '' must be a relative file name inside the output folder");
+  EXPECT_FALSE(std::filesystem::exists(dir / "escape.txt"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "abs.txt"));
+  EXPECT_TRUE(out.artifacts().empty());
+}
+
+TEST(HostOutputFolder, RefusesToOverwriteAnInput) {
+  TempDir dir;
+  kinelab::test::write_file(dir / "input.csv", "original\n");
+  OutputFolder out(dir.path(), {dir / "input.csv"});
+  const std::string canonical = th::canonical_text(dir / "input.csv");
+  EXPECT_EQ(error_of(out, "input.csv"),
+            "refusing to write " + canonical + ": it is an input of this run; choose another --out folder");
+  // A different spelling of the same file is caught too.
+  EXPECT_EQ(error_of(out, "./input.csv").rfind("refusing to write " + canonical, 0), 0u);
+  EXPECT_EQ(kinelab::test::read_file(dir / "input.csv"), "original\n");
+}
+
+TEST(HostOutputFolder, WritesAtomicallyAndRecordsBytesAndHash) {
+  TempDir dir;
+  OutputFolder out(dir / "a" / "b", {});  // parents are created
+  const auto path = out.write("sub/table.csv", "export", "a table", [](std::ostream& s) { s << "x,y\n1,2\n"; });
+  EXPECT_EQ(path, std::filesystem::canonical(dir / "a" / "b") / "sub" / "table.csv");
+  EXPECT_EQ(kinelab::test::read_file(path), "x,y\n1,2\n");
+  const auto arts = out.artifacts();
+  ASSERT_EQ(arts.size(), 1u);
+  EXPECT_EQ(arts[0].path, std::filesystem::path("sub/table.csv"));
+  EXPECT_EQ(arts[0].stage, "export");
+  EXPECT_EQ(arts[0].description, "a table");
+  EXPECT_EQ(arts[0].bytes, 8u);
+  EXPECT_EQ(arts[0].sha256, th::sha256sum(path));
+  EXPECT_FALSE(has_temporaries(dir.path()));
+}
+
+TEST(HostOutputFolder, WriterThatThrowsLeavesNeitherTargetNorTemporary) {
+  TempDir dir;
+  OutputFolder out(dir.path(), {});
+  kinelab::test::write_file(dir / "kept.txt", "old\n");
+  EXPECT_THROW(out.write("kept.txt", "s", "d",
+                         [](std::ostream& s) {
+                           s << "half";
+                           s.flush();
+                           throw kinelab::DataError("boom");
+                         }),
+               kinelab::DataError);
+  EXPECT_EQ(kinelab::test::read_file(dir / "kept.txt"), "old\n");  // the old file is intact
+  EXPECT_THROW(out.write("new.txt", "s", "d", [](std::ostream&) { throw std::runtime_error("boom"); }),
+               std::runtime_error);
+  EXPECT_FALSE(std::filesystem::exists(dir / "new.txt"));
+  EXPECT_FALSE(has_temporaries(dir.path()));
+  EXPECT_TRUE(out.artifacts().empty());
+}
+
+TEST(HostOutputFolder, FileWriterGetsATemporaryPathBesideTheTarget) {
+  TempDir dir;
+  OutputFolder out(dir.path(), {});
+  std::filesystem::path seen;
+  const auto path = out.write_file("image.svg", "render", "an image", [&](const std::filesystem::path& temp) {
+    seen = temp;
+    EXPECT_FALSE(std::filesystem::exists(dir / "image.svg"));  // not visible before the rename
+    std::ofstream(temp) << "<svg/>";
+  });
+  EXPECT_EQ(seen.parent_path(), path.parent_path());
+  EXPECT_EQ(seen.filename().string().rfind(".image.svg.tmp-", 0), 0u) << seen;
+  EXPECT_EQ(kinelab::test::read_file(path), "<svg/>");
+  EXPECT_FALSE(std::filesystem::exists(seen));
+  // A writer that writes nothing is an error, not an empty artifact.
+  try {
+    out.write_file("nothing.bin", "render", "d", [](const std::filesystem::path&) {});
+    FAIL() << "no error";
+  } catch (const kinelab::Error& e) {
+    EXPECT_STREQ(e.what(), "the writer of nothing.bin wrote no file");
+  }
+}
+
+TEST(HostOutputFolder, WritingANameTwiceKeepsOneRecord) {
+  TempDir dir;
+  OutputFolder out(dir.path(), {});
+  out.write("a.txt", "s", "first", [](std::ostream& s) { s << "1"; });
+  out.write("a.txt", "s", "second", [](std::ostream& s) { s << "22"; });
+  const auto arts = out.artifacts();
+  ASSERT_EQ(arts.size(), 1u);
+  EXPECT_EQ(arts[0].description, "second");
+  EXPECT_EQ(arts[0].bytes, 2u);
+}
+
+TEST(HostOutputFolder, WriteFileAtomically) {
+  TempDir dir;
+  kinelab::host::write_file_atomically(dir / "run.json", "{}\n");
+  EXPECT_EQ(kinelab::test::read_file(dir / "run.json"), "{}\n");
+  EXPECT_EQ(th::files_under(dir.path()), std::vector<std::string>{"run.json"});
+}
+
+}  // namespace
