@@ -38,6 +38,11 @@ class Validator {
 
   void run() {
     for (const auto& d : out_.config.problems) sink_.error(d.where, d.message);
+    for (std::size_t i = 0; i < out_.config.plugin_paths.size(); ++i)
+      if (!std::filesystem::is_directory(out_.config.plugin_paths[i]))
+        sink_.error(out_.config.plugin_path_where[i],
+                    "plugin folder " + out_.config.plugin_paths[i].string() +
+                        " does not exist (plugin_paths are relative to the config file)");
     out_.input_files.push_back(out_.config.file);
     if (out_.config.model) {
       try {
@@ -93,7 +98,7 @@ class Validator {
                                                     (known.empty() ? "; it takes no parameters" : "; it takes: " + known));
           continue;
         }
-        if (v.is_null() && !spec->required_) continue;  // "param:" with no value = use the default
+        if (v.is_null() && !spec->required_) continue;  // "param:" with no value = use the default (below)
         if (auto why = check_param_value(*spec, v)) {
           sink_.error(at_value(st, name, v), "parameter '" + name + "' of " + info.name + ": " + *why);
           continue;
@@ -105,10 +110,11 @@ class Validator {
     }
     for (const auto& spec : info.params) {
       if (values.count(spec.name)) continue;
-      const bool given = st.with.is_map() && st.with.find(spec.name);
-      if (given) continue;  // already reported
+      const Value* given = st.with.is_map() ? st.with.find(spec.name) : nullptr;
+      if (given && !given->is_null()) continue;  // already reported
       if (spec.default_) {
         values[spec.name] = resolve_paths(spec, *spec.default_, out_.config.dir);
+        record_input_files(spec, values[spec.name]);
       } else if (spec.required_) {
         sink_.error(st.with_where, "stage '" + st.id + "' (" + info.name + ") is missing required parameter '" +
                                        spec.name + "' (" + describe_param(spec) + "): " + spec.doc);

@@ -20,6 +20,34 @@ std::string utc_now() {
   return buf;
 }
 
+namespace {
+
+// A parameter value as typed JSON (numbers stay numbers, lists stay lists).
+void write_value(JsonWriter& j, const Value& v) {
+  switch (v.type()) {
+    case Value::Type::null: j.null(); break;
+    case Value::Type::boolean: j.value(v.as_bool()); break;
+    case Value::Type::integer: j.value(v.as_integer()); break;
+    case Value::Type::number: j.value(v.as_number()); break;
+    case Value::Type::string: j.value(v.as_string()); break;
+    case Value::Type::list:
+      j.begin_array();
+      for (const auto& e : v.as_list()) write_value(j, e);
+      j.end_array();
+      break;
+    case Value::Type::map:
+      j.begin_object();
+      for (const auto& [k, e] : v.as_map()) {
+        j.key(k);
+        write_value(j, e);
+      }
+      j.end_object();
+      break;
+  }
+}
+
+}  // namespace
+
 std::string run_record_json(const ValidatedPipeline& pipeline, const RunResult& result, const OutputFolder& out,
                             const std::string& started_utc) {
   JsonWriter j;
@@ -82,7 +110,7 @@ std::string run_record_json(const ValidatedPipeline& pipeline, const RunResult& 
       j.begin_object();
       for (const auto& [name, v] : vs->params.all()) {
         j.key(name);
-        j.value(v.to_text());
+        write_value(j, v);
       }
       j.end_object();
     }

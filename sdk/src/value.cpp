@@ -24,7 +24,10 @@ void write_text(std::ostringstream& out, const Value& v) {
       // Shortest text that reads back as the same double (0.3, not 0.29999999999999999).
       char buf[32];
       auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v.as_number());
-      out << std::string_view(buf, static_cast<std::size_t>(end - buf));
+      const std::string_view text(buf, static_cast<std::size_t>(end - buf));
+      out << text;
+      // A whole number keeps a decimal point so it reads as a number, not an integer.
+      if (ec == std::errc() && text.find_first_of(".eEn") == std::string_view::npos) out << ".0";
       break;
     }
     case Value::Type::string: out << v.as_string(); break;

@@ -20,7 +20,7 @@ TEST(HostParamChecker, IntegerRangeIsInclusive) {
   EXPECT_EQ(why(spec, Value(0)), "value 0 is out of range [1, 10] frames");
   EXPECT_EQ(why(spec, Value(11)), "value 11 is out of range [1, 10] frames");
   EXPECT_EQ(why(spec, Value(2.5)), "expected an integer, got number 2.5");
-  EXPECT_EQ(why(spec, Value(3.0)), "expected an integer, got number 3");
+  EXPECT_EQ(why(spec, Value(3.0)), "expected an integer, got number 3.0");
   EXPECT_EQ(why(spec, Value("3")), "expected an integer, got string 3");
 }
 
@@ -64,7 +64,7 @@ TEST(HostParamChecker, ListsAndMapsCheckEveryItem) {
 
 TEST(HostParamChecker, DescribeParam) {
   EXPECT_EQ(kinelab::host::describe_param(ParamSpec::number("cutoff_hz", "c").unit("Hz").min(0.01).def(6.0)),
-            "number, Hz, in [0.01, inf), default 6");
+            "number, Hz, in [0.01, inf), default 6.0");
   EXPECT_EQ(kinelab::host::describe_param(ParamSpec::string("landmark", "l").required()), "string, required");
   EXPECT_EQ(kinelab::host::describe_param(ParamSpec::choice("axis", "a", {"x", "y"}).def("x")),
             "choice: x | y, default x");

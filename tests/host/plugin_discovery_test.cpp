@@ -194,12 +194,12 @@ TEST(HostDiscovery, MissingFoldersAreReported) {
   EXPECT_TRUE(th::has_line(r.out, "  " + (dir / "absent-env").string() +
                                       ": refused: plugin folder from KINELAB_PLUGIN_PATH does not exist"))
       << r.out;
-  // A config's missing plugin folder is named in a warning; the config stays runnable.
+  // A config's missing plugin folder is a config error at its line.
   write_file(dir / "p.yaml", "kinelab: 1\nname: x\nplugin_paths: [nowhere]\nstages:\n  - {id: src, use: fixture.points3d}\n");
   const auto v = th::cli({"validate", (dir / "p.yaml").string()}, th::plugin_env({th::fixture_dir("good")}));
-  EXPECT_EQ(v.exit_code, 0) << v.err;
-  EXPECT_TRUE(th::has_line(v.err, "warning: " + (dir / "nowhere").string() +
-                                      ": refused: plugin folder from config plugin_paths does not exist"))
+  EXPECT_EQ(v.exit_code, 2) << v.err;
+  EXPECT_TRUE(th::has_line(v.err, (dir / "p.yaml").string() + ":3:16: error: plugin folder " + (dir / "nowhere").string() +
+                                      " does not exist (plugin_paths are relative to the config file)"))
       << v.err;
 }
 

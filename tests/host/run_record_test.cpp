@@ -83,7 +83,10 @@ TEST_F(HostRunRecord, StagesInRunOrderWithTimingsAndParams) {
   EXPECT_EQ(at("stages.0.params.frames"), "6");
   EXPECT_EQ(at("stages.0.params.fps"), "100");
   EXPECT_EQ(at("stages.0.params.file"), th::canonical_text(dir_ / "input.csv"));
-  EXPECT_EQ(at("stages.0.params.landmarks"), "[hip, knee, ankle]");
+  // Parameters keep their types in run.json: a list stays a list.
+  EXPECT_EQ(at("stages.0.params.landmarks.0"), "hip");
+  EXPECT_EQ(at("stages.0.params.landmarks.1"), "knee");
+  EXPECT_EQ(at("stages.0.params.landmarks.2"), "ankle");
   EXPECT_EQ(at("stages.1.params.axis"), "x");
   EXPECT_EQ(at("stages.0.outputs.0"), "points: Points3D: 6 frames x 3 landmarks at 100 Hz");
   EXPECT_EQ(at("stages.1.outputs.0"), "series: Series: 1 series x 6 samples at 100 Hz");

@@ -117,8 +117,8 @@ TEST(ExportCsv, Refusals) {
     kinelab::test::run_plugin(exporter, {}, {}, ctx);
     FAIL() << "nothing to write accepted";
   } catch (const kinelab::DataError& e) {
-    EXPECT_STREQ(e.what(), "export.csv received nothing to write; list a stage that gives Points3D or Series under "
-                           "`inputs:`");
+    EXPECT_STREQ(e.what(), "export.csv received nothing to write; list a stage that gives Points3D, Series or "
+                           "Events under `inputs:`");
   }
   try {
     kinelab::test::run_plugin(exporter, {},
