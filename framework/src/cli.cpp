@@ -5,7 +5,8 @@
 #include <string>
 #include <vector>
 
-#include <spdlog/sinks/ringbuffer_sink.h>
+#include <spdlog/sinks/ostream_sink.h>
+#include <sstream>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
@@ -177,12 +178,14 @@ Args parse_args(int argc, char** argv) {
   return a;
 }
 
-std::shared_ptr<spdlog::logger> make_logger(const Args& a, std::shared_ptr<spdlog::sinks::ringbuffer_sink_mt>& ring) {
+// The log goes to the terminal and, in full, to run.log. The run.log copy grows with what is
+// logged (a preallocated ring would cost tens of MB before the first stage runs).
+std::shared_ptr<spdlog::logger> make_logger(const Args& a, std::ostringstream& log_text) {
   auto console = std::make_shared<spdlog::sinks::stderr_color_sink_mt>();
   console->set_level(a.quiet ? spdlog::level::warn : a.verbose ? spdlog::level::debug : spdlog::level::info);
-  ring = std::make_shared<spdlog::sinks::ringbuffer_sink_mt>(100000);
-  ring->set_level(spdlog::level::debug);
-  auto log = std::make_shared<spdlog::logger>("kinelab", spdlog::sinks_init_list{console, ring});
+  auto file_copy = std::make_shared<spdlog::sinks::ostream_sink_mt>(log_text);
+  file_copy->set_level(spdlog::level::debug);
+  auto log = std::make_shared<spdlog::logger>("kinelab", spdlog::sinks_init_list{console, file_copy});
   log->set_level(spdlog::level::debug);
   log->set_pattern("[%H:%M:%S.%e] [%^%l%$] %v");
   return log;
@@ -237,8 +240,8 @@ int cmd_validate(const Args& a) {
 
 int cmd_run(const Args& a) {
   PluginRegistry registry;
-  std::shared_ptr<spdlog::sinks::ringbuffer_sink_mt> ring;
-  auto log = make_logger(a, ring);
+  std::ostringstream log_text;
+  auto log = make_logger(a, log_text);
   auto pipeline = load_and_validate(a, registry);
   if (!pipeline) return kExitUsage;
   const std::filesystem::path out_dir = a.out ? std::filesystem::path(*a.out) : std::filesystem::path("out") / pipeline->config.name;
@@ -258,9 +261,9 @@ int cmd_run(const Args& a) {
   RunResult result = run_pipeline(*pipeline, *out, RunOptions{a.threads}, log);
   if (!result.ok) log->error("{}", result.error);
   try {
-    std::string log_text;
-    for (const auto& line : ring->last_formatted()) log_text += line;
-    out->write("run.log", "", "the run's log", [&](std::ostream& s) { s << log_text; });
+    log->flush();
+    const std::string text = log_text.str();
+    out->write("run.log", "", "the run's log", [&](std::ostream& s) { s << text; });
     write_file_atomically(out->dir() / "run.json", run_record_json(*pipeline, result, *out, started));
   } catch (const std::exception& e) {
     std::cerr << "kinelab: error: cannot write run.json: " << e.what() << "\n";

@@ -103,9 +103,13 @@ RunResult run_pipeline(const ValidatedPipeline& pipeline, OutputFolder& out, con
   RunResult result;
   const auto run_start = clock::now();
   const unsigned threads = options.threads ? options.threads : std::max(1u, std::thread::hardware_concurrency());
-  // Outputs of every stage that ran, kept until the run ends (later stages may use them).
+  // Outputs of the stages that ran, each kept until the last stage that takes it has run.
   std::map<std::string, Outputs> produced;
-  for (const auto& vs : pipeline.stages) {
+  std::map<std::string, std::size_t> last_use;
+  for (std::size_t i = 0; i < pipeline.stages.size(); ++i)
+    for (const auto& ref : pipeline.stages[i].config->inputs) last_use[ref.stage] = i;
+  for (std::size_t index = 0; index < pipeline.stages.size(); ++index) {
+    const auto& vs = pipeline.stages[index];
     const PluginInfo& info = vs.plugin->info();
     StageRecord rec{vs.config->id, info.name, info.version, vs.plugin->file, 0.0, false, {}, {}};
     Inputs inputs;
@@ -141,7 +145,9 @@ RunResult run_pipeline(const ValidatedPipeline& pipeline, OutputFolder& out, con
     rec.ok = true;
     log->info("stage '{}' done in {:.3f} s", vs.config->id, rec.duration_s);
     result.stages.push_back(rec);
-    produced.emplace(vs.config->id, std::move(outputs));
+    if (last_use.count(vs.config->id)) produced.emplace(vs.config->id, std::move(outputs));
+    for (auto it = produced.begin(); it != produced.end();)
+      it = last_use.at(it->first) <= index ? produced.erase(it) : std::next(it);
   }
   result.ok = true;
   result.duration_s = std::chrono::duration<double>(clock::now() - run_start).count();

@@ -64,3 +64,28 @@ TEST(HostSha256, MissingFileThrows) {
 }
 
 }  // namespace
+
+// The SHA-extension code (used when the processor has it) and the portable code agree on
+// every length from 0 to 300 bytes and on a long message fed in uneven pieces.
+TEST(HostSha256, HardwareAndPortableAgree) {
+  std::string data;
+  std::uint32_t x = 12345;
+  for (int i = 0; i < 70000; ++i) {
+    x = x * 1664525u + 1013904223u;
+    data.push_back(static_cast<char>(x >> 24));
+  }
+  for (std::size_t n = 0; n <= 300; ++n) {
+    kinelab::host::Sha256 hw(true), sw(false);
+    hw.update(data.data(), n);
+    sw.update(data.data(), n);
+    ASSERT_EQ(hw.hex(), sw.hex()) << "length " << n;
+  }
+  kinelab::host::Sha256 hw(true), sw(false);
+  for (std::size_t pos = 0, step = 1; pos < data.size(); pos += step, step = step * 3 % 997 + 1) {
+    const std::size_t n = std::min(step, data.size() - pos);
+    hw.update(data.data() + pos, n);
+    sw.update(data.data() + pos, n);
+  }
+  EXPECT_EQ(hw.hex(), sw.hex());
+  RecordProperty("hardware", kinelab::host::Sha256::hardware_available() ? "yes" : "no");
+}

@@ -1,5 +1,7 @@
 // The CSV writer: shortest round-trip numbers, empty cells for NaN, quoting.
 #include <cmath>
+#include <cfloat>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <random>
@@ -88,3 +90,41 @@ TEST(CsvWriter, FailingStreamThrows) {
 }
 
 }  // namespace
+
+// append_fixed: digits after the point by integer arithmetic. Reference: printf's "%.*f"
+// (correctly rounded), which may differ only where value * 10^d lies within one rounding
+// step of a half (then either neighbour is within half a unit of the last digit).
+TEST(CsvWriterFixed, MatchesPrintfWithinHalfAUnitOfTheLastDigit) {
+  std::uint64_t x = 88172645463325252ull;
+  int exact = 0, checked = 0;
+  for (int i = 0; i < 20000; ++i) {
+    x ^= x << 13; x ^= x >> 7; x ^= x << 17;
+    const double v = (static_cast<double>(x % 2000000001ull) - 1e9) * 1e-8 * ((i % 7) + 1);  // -70..70
+    const int d = i % 10;
+    std::string mine;
+    kinelab::io::append_fixed(mine, v, d);
+    char ref[64];
+    std::snprintf(ref, sizeof ref, "%.*f", d, v);
+    ++checked;
+    if (mine == ref) { ++exact; continue; }
+    // A tie-breaking difference: both read back within half a unit (plus rounding) of v.
+    // Half a unit of the last digit, plus the rounding of v and of v * 10^d (a few ulp of v).
+    EXPECT_LE(std::abs(std::stod(mine) - v), 0.5 * std::pow(10.0, -d) + 8 * std::abs(v) * DBL_EPSILON)
+        << mine << " vs " << ref;
+  }
+  // The test values have 8 decimals, so d = 6, 7 meet many exact ties; still most agree.
+  EXPECT_GT(exact, checked * 9 / 10);
+  std::string s;
+  kinelab::io::append_fixed(s, 1.25, 6);
+  s += ',';
+  kinelab::io::append_fixed(s, -0.0004, 3);
+  s += ',';
+  kinelab::io::append_fixed(s, 0.0004, 3);
+  s += ',';
+  kinelab::io::append_fixed(s, 12.5, 0);
+  s += ',';
+  kinelab::io::append_fixed(s, std::nan(""), 3);
+  s += ',';
+  kinelab::io::append_fixed(s, 1e300, 6);  // beyond 2^53 units: the shortest form
+  EXPECT_EQ(s, "1.250000,0.000,0.000,13,,1e+300");  // a value that rounds to zero has no sign
+}

@@ -24,7 +24,8 @@ namespace {
 
 class CsvExportStage final : public kinelab::Stage {
  public:
-  CsvExportStage(std::string prefix, bool residuals) : prefix_(std::move(prefix)), residuals_(residuals) {}
+  CsvExportStage(std::string prefix, bool residuals, int decimals_m, int decimals_px)
+      : prefix_(std::move(prefix)), residuals_(residuals), decimals_m_(decimals_m), decimals_px_(decimals_px) {}
 
   kinelab::Outputs run(const kinelab::Inputs& inputs, kinelab::StageContext& ctx) override {
     const auto points = inputs.optional<kinelab::Points3D>("points");
@@ -35,10 +36,10 @@ class CsvExportStage final : public kinelab::Stage {
                                "or Events under `inputs:`");
     if (points) {
       ctx.write_artifact(prefix_ + "points3d.csv", "3D landmark positions (m)",
-                         [&](std::ostream& out) { kinelab::io::write_points3d_csv(out, *points, ctx.threads()); });
+                         [&](std::ostream& out) { kinelab::io::write_points3d_csv(out, *points, ctx.threads(), decimals_m_); });
       if (residuals_)
         ctx.write_artifact(prefix_ + "points3d_residuals.csv", "reconstruction residual (px) and cameras used",
-                           [&](std::ostream& out) { kinelab::io::write_residuals_csv(out, *points, ctx.threads()); });
+                           [&](std::ostream& out) { kinelab::io::write_residuals_csv(out, *points, ctx.threads(), decimals_px_); });
       ctx.log().info("wrote " + std::to_string(points->landmark_count()) + " landmarks x " +
                      std::to_string(points->frames()) + " frames");
     }
@@ -113,6 +114,8 @@ class CsvExportStage final : public kinelab::Stage {
 
   std::string prefix_;
   bool residuals_;
+  int decimals_m_;   // -1: shortest exact form
+  int decimals_px_;
 };
 
 class CsvExportPlugin final : public kinelab::Plugin {
@@ -139,7 +142,12 @@ class CsvExportPlugin final : public kinelab::Plugin {
                                      "Prefix of the file names in the output folder; may name a folder, e.g. "
                                      "csv/trial1_")
                        .def(""),
-                   ParamSpec::boolean("residuals", "Also write <prefix>points3d_residuals.csv").def(true)},
+                   ParamSpec::boolean("residuals", "Also write <prefix>points3d_residuals.csv").def(true),
+                   ParamSpec::integer("decimals",
+                                      "Digits after the point for positions in metres (6 = micrometres) and "
+                                      "residuals in px (decimals - 2); unset: the shortest form that reads back "
+                                      "exactly. Fixed digits write faster and smaller files.")
+                       .range(0, 15)},
     };
     return info;
   }
@@ -148,7 +156,9 @@ class CsvExportPlugin final : public kinelab::Plugin {
     const auto& prefix = params.string("prefix");
     if (!prefix.empty() && (prefix.front() == '/' || prefix.find("..") != std::string::npos))
       throw kinelab::ParamError("prefix", "prefix '" + prefix + "' must stay inside the output folder (no leading / or ..)");
-    return std::make_unique<CsvExportStage>(prefix, params.boolean("residuals"));
+    const int decimals = params.has("decimals") ? static_cast<int>(params.integer("decimals")) : -1;
+    return std::make_unique<CsvExportStage>(prefix, params.boolean("residuals"), decimals,
+                                            decimals < 0 ? -1 : std::max(0, decimals - 2));
   }
 };
 

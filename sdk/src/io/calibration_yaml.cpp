@@ -68,8 +68,10 @@ std::string_view strip_comment(std::string_view s) {
   for (std::size_t i = 0; i < s.size(); ++i) {
     const char c = s[i];
     if (quote) {
-      if (c == '\\' && quote == '"') ++i;
-      else if (c == quote) quote = 0;
+      if (c == '\\' && quote == '"')
+        ++i;
+      else if (c == quote)
+        quote = 0;
     } else if (c == '"' || c == '\'') {
       quote = c;
     } else if (c == '#' && (i == 0 || s[i - 1] == ' ' || s[i - 1] == '\t')) {
@@ -116,7 +118,8 @@ bool split_key(std::string_view s, std::string_view& key, std::string_view& valu
 }
 
 std::optional<double> parse_number(std::string_view s) {
-  if (s == ".nan" || s == ".NaN" || s == ".NAN" || s == "nan" || s == "NaN") return std::numeric_limits<double>::quiet_NaN();
+  if (s == ".nan" || s == ".NaN" || s == ".NAN" || s == "nan" || s == "NaN")
+    return std::numeric_limits<double>::quiet_NaN();
   if (s == ".inf" || s == "+.inf" || s == ".Inf") return std::numeric_limits<double>::infinity();
   if (s == "-.inf" || s == "-.Inf") return -std::numeric_limits<double>::infinity();
   if (!s.empty() && s.front() == '+') s.remove_prefix(1);
@@ -148,7 +151,8 @@ std::string string_value(std::string_view s, const std::string& source, const Li
       if (s[i] == '\\' && i + 1 < s.size()) ++i;
       out.push_back(s[i]);
     }
-    if (i != s.size() - 1) fail(source, line.number, "unterminated or trailing text after quoted string " + std::string(s));
+    if (i != s.size() - 1)
+      fail(source, line.number, "unterminated or trailing text after quoted string " + std::string(s));
     return out;
   }
   if (s.front() == '\'') {
@@ -165,7 +169,8 @@ std::string string_value(std::string_view s, const std::string& source, const Li
       }
       out.push_back(s[i]);
     }
-    if (i != s.size() - 1) fail(source, line.number, "unterminated or trailing text after quoted string " + std::string(s));
+    if (i != s.size() - 1)
+      fail(source, line.number, "unterminated or trailing text after quoted string " + std::string(s));
     return out;
   }
   return std::string(s);
@@ -279,25 +284,25 @@ CameraSet parse_calibration_yaml(std::string_view text, const std::string& sourc
       if (key == "kinelab_calibration") {
         const int v = integer_value(value, source, line, key);
         if (v != 1)
-          fail(source, line.number, "calibration format " + std::to_string(v) +
-                                        " is not supported; this kinelab reads format 1");
+          fail(source, line.number,
+               "calibration format " + std::to_string(v) + " is not supported; this kinelab reads format 1");
         has_version = true;
       } else if (key == "units") {
         if (string_value(value, source, line) != "m")
-          fail(source, line.number, "units must be m (kinelab calibrations are in metres), got '" +
-                                        std::string(value) + "'");
+          fail(source, line.number,
+               "units must be m (kinelab calibrations are in metres), got '" + std::string(value) + "'");
       } else if (key == "pixel_origin") {
         if (string_value(value, source, line) != "top-left")
-          fail(source, line.number, "pixel_origin must be top-left (kinelab's convention), got '" +
-                                        std::string(value) + "'");
+          fail(source, line.number,
+               "pixel_origin must be top-left (kinelab's convention), got '" + std::string(value) + "'");
       } else if (key == "cameras") {
         if (!value.empty() && value != "[]")
           fail(source, line.number, "'cameras' must be followed by a list of cameras on the next lines");
         in_cameras = true;
         has_cameras = true;
       } else {
-        fail(source, line.number, "unknown key '" + std::string(key) +
-                                      "' (known: kinelab_calibration, units, pixel_origin, cameras)");
+        fail(source, line.number,
+             "unknown key '" + std::string(key) + "' (known: kinelab_calibration, units, pixel_origin, cameras)");
       }
       continue;
     }
@@ -316,8 +321,7 @@ CameraSet parse_calibration_yaml(std::string_view text, const std::string& sourc
       fail(source, line.number, "expected 'key: value', got '" + std::string(body) + "'");
     set_camera_key(entries.back(), key, value, source, line);
   }
-  if (!has_version)
-    fail(source, 1, "not a kinelab calibration: the line 'kinelab_calibration: 1' is missing");
+  if (!has_version) fail(source, 1, "not a kinelab calibration: the line 'kinelab_calibration: 1' is missing");
   if (!has_cameras || entries.empty()) fail(source, 1, "no cameras (a 'cameras:' list with at least one camera)");
 
   CameraSet set;
@@ -330,8 +334,10 @@ CameraSet parse_calibration_yaml(std::string_view text, const std::string& sourc
     if (e.camera.parameters == 16 && !e.has_lens)
       fail(source, e.line, "camera '" + e.camera.name + "' has 16 parameters but no 'lens' terms");
     if (e.camera.parameters == 11 && e.has_lens && !e.camera.lens.isZero())
-      fail(source, e.line, "camera '" + e.camera.name + "' has 11 parameters but non-zero 'lens' terms; "
-                                                        "set parameters: 16 or remove 'lens'");
+      fail(source, e.line,
+           "camera '" + e.camera.name +
+               "' has 11 parameters but non-zero 'lens' terms; "
+               "set parameters: 16 or remove 'lens'");
     set.cameras.push_back(std::move(e.camera));
   }
   return set;

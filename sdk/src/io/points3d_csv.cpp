@@ -105,7 +105,7 @@ void write_rows(std::ostream& out, const std::string& header, Eigen::Index rows,
 
 }  // namespace
 
-void write_points3d_csv(std::ostream& out, const Points3D& points, unsigned threads) {
+void write_points3d_csv(std::ostream& out, const Points3D& points, unsigned threads, int decimals) {
   std::vector<std::string> header{"frame", "time_s"};
   for (const auto& l : points.landmarks) {
     header.push_back(l + "_X");
@@ -130,7 +130,8 @@ void write_points3d_csv(std::ostream& out, const Points3D& points, unsigned thre
         }
         for (int a = 0; a < 3; ++a) {
           text.push_back(',');
-          append_number(text, row[3 * l + a]);
+          if (decimals >= 0) append_fixed(text, row[3 * l + a], decimals);
+          else append_number(text, row[3 * l + a]);
         }
       }
       text.push_back('\n');
@@ -138,7 +139,7 @@ void write_points3d_csv(std::ostream& out, const Points3D& points, unsigned thre
   });
 }
 
-void write_residuals_csv(std::ostream& out, const Points3D& points, unsigned threads) {
+void write_residuals_csv(std::ostream& out, const Points3D& points, unsigned threads, int decimals) {
   std::vector<std::string> header{"frame", "time_s"};
   for (const auto& l : points.landmarks) {
     header.push_back(l + "_residual_px");
@@ -154,7 +155,10 @@ void write_residuals_csv(std::ostream& out, const Points3D& points, unsigned thr
       append_number(text, points.time_s(f));
       for (Eigen::Index l = 0; l < n; ++l) {
         text.push_back(',');
-        if (have_residuals) append_number(text, points.residual_px(f, l));
+        if (have_residuals) {
+          if (decimals >= 0) append_fixed(text, points.residual_px(f, l), decimals);
+          else append_number(text, points.residual_px(f, l));
+        }
         text.push_back(',');
         append_number(text, static_cast<std::int64_t>(have_cameras ? points.cameras_used(f, l) : 0));
       }

@@ -9,17 +9,22 @@
 
 namespace kinelab::host {
 
-/// Incremental SHA-256.
+/// Incremental SHA-256. Uses the x86 SHA extensions when the processor has them (about
+/// 2 GB/s instead of 0.2 GB/s; hashing every artifact must not cost more than writing it).
 class Sha256 {
  public:
-  Sha256();
+  /// `allow_hardware` false forces the portable code (tests compare both).
+  explicit Sha256(bool allow_hardware = true);
+  /// True when this processor has the SHA extensions kinelab uses.
+  static bool hardware_available();
   void update(const void* data, std::size_t size);
   void update(std::string_view s) { update(s.data(), s.size()); }
   /// Lower-case hex digest; the object cannot be updated afterwards.
   std::string hex();
 
  private:
-  void block(const std::uint8_t* p);
+  void blocks(const std::uint8_t* p, std::size_t count);
+  bool hardware_;
   std::uint32_t h_[8];
   std::uint8_t buf_[64];
   std::size_t buf_len_ = 0;

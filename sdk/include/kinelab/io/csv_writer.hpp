@@ -19,6 +19,11 @@ namespace kinelab::io {
 /// (std::to_chars); NaN appends nothing (an empty cell), ±inf appends "inf"/"-inf".
 KINELAB_SDK_EXPORT void append_number(std::string& out, double value);
 /// Appends a whole number.
+/// Appends `value` rounded to `decimals` digits after the point ("1.250000" for 1.25 and 6);
+/// nothing for NaN. Faster than the shortest form and shorter for fixed-precision data;
+/// exact to half a unit of the last digit. Values too large for that (|value|·10^decimals
+/// ≥ 2^53) fall back to the shortest round-trip form.
+KINELAB_SDK_EXPORT void append_fixed(std::string& out, double value, int decimals);
 KINELAB_SDK_EXPORT void append_number(std::string& out, std::int64_t value);
 /// Appends `text` as one CSV cell, quoted (with "" for a quote) when it holds the
 /// delimiter, a quote, a line break or leading/trailing spaces.

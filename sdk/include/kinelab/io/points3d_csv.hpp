@@ -23,10 +23,15 @@
 namespace kinelab::io {
 
 /// Writes the points file of `points` to `out`, formatting with up to `threads` threads
-/// (the output is the same for any number). Throws kinelab::Error when the stream fails.
-KINELAB_SDK_EXPORT void write_points3d_csv(std::ostream& out, const Points3D& points, unsigned threads = 1);
-/// Writes the residuals file of `points` to `out` (same rules as write_points3d_csv).
-KINELAB_SDK_EXPORT void write_residuals_csv(std::ostream& out, const Points3D& points, unsigned threads = 1);
+/// (the output is the same for any number). `decimals` >= 0 writes positions with that many
+/// digits after the point (6 = micrometres) instead of the exact shortest form.
+/// Throws kinelab::Error when the stream fails.
+KINELAB_SDK_EXPORT void write_points3d_csv(std::ostream& out, const Points3D& points, unsigned threads = 1,
+                                           int decimals = -1);
+/// Writes the residuals file of `points` to `out` (same rules as write_points3d_csv;
+/// `decimals` applies to the residuals in px).
+KINELAB_SDK_EXPORT void write_residuals_csv(std::ostream& out, const Points3D& points, unsigned threads = 1,
+                                            int decimals = -1);
 
 /// How to read a points file.
 struct Points3dReadOptions {

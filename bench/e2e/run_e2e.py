@@ -1,0 +1,275 @@
+#!/usr/bin/python3
+"""End-to-end benchmark driver (issue 3, "Reconstruction", second benchmark).
+
+Generates the two-camera capture once (make_capture.py: 30 landmarks, cam_a 150 fps x 40 000
+frames, cam_b 75 fps x 20 000 frames, i.e. 1.2 M point-frames on the common 150 Hz base),
+then runs, alternately and `--repeat` times each:
+  kinelab   KINELAB run e2e.yaml --out DIR   (read CSV, calibrate, sync, reconstruct, write CSV)
+  python    /usr/bin/python3 pipeline_numpy.py CAPTURE DIR   (the same steps in numpy/scipy/cv2)
+each under `/usr/bin/time -v`: wall clock of the whole process (start-up and imports included)
+and its peak RSS ("Maximum resident set size"). Prints the medians, the speed ratio, both
+peak RSS values and kinelab's peak RSS / data size, where
+
+  data size = 8 bytes x (sum over cameras of frames x landmarks x 2    (2D inputs, u and v)
+                         + base samples x landmarks x 3)               (3D output, X Y Z)
+            = 8 x (40 000 x 30 x 2 + 20 000 x 30 x 2 + 40 000 x 30 x 3) = 57.6 MB (10^6 bytes)
+
+and checks the 3D points (untimed): kinelab and the Python peer miss the same points and
+differ by less than 10% of the RMS 3D error against the truth (the noise's own effect; the
+two triangulation estimators differ to second order in the image residual), and kinelab
+equals the peer's read/calibration/sync followed by reconstruct.dlt's own estimator (DLT
+least squares in numpy) to 1 nm. Exits 1 when they disagree or a run fails. Targets
+(issue 3): kinelab >= 10x faster, peak RSS < 3x data size (reported as met/MISSED; a miss
+does not fail the run). Also prints CPU time (user + system) and each step's time.
+
+Builds nothing: pass the kinelab binary (`cmake --build BUILD --target bench_e2e` does).
+
+Usage: /usr/bin/python3 bench/e2e/run_e2e.py --kinelab BUILD/bin/kinelab
+           [--work DIR] [--repeat 3] [--frames-a 40000] [--threads N]
+"""
+
+import argparse
+import io
+import json
+import os
+import pathlib
+import re
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+import numpy as np
+
+HERE = pathlib.Path(__file__).resolve().parent
+PYTHON = "/usr/bin/python3"
+TIME = "/usr/bin/time"
+SPEED_TARGET = 10.0
+MEMORY_TARGET = 3.0
+# kinelab vs the Python peer (cv2.triangulatePoints' homogeneous SVD vs reconstruct.dlt's
+# inhomogeneous least squares): the estimators differ to second order in the image residual
+# (measured: 0.14 mm at the few points with a 2-3 px residual, RMS 3 um); required: an order
+# of magnitude under the noise's own effect, max |difference| < 10% of the RMS 3D error vs truth.
+AGREEMENT_FRACTION = 0.1
+# kinelab vs the same read/calibration/sync in numpy with reconstruct.dlt's own estimator:
+# identical arithmetic up to rounding (spline solves, 3x3 solves; measured 8e-15 m). 1 nm
+# leaves 10^5 of margin and is still 10^4 below what a real difference (a different spline
+# end condition, a sync offset of 0.01 frame) would give.
+REFERENCE_LIMIT_M = 1e-9
+
+
+# Pipeline steps as both sides report them: kinelab stage ids (run.json) and the Python
+# peer's laps (its stderr), in pipeline order.
+STEPS = [("read", ("cam_a", "cam_b"), "read"), ("calibrate", ("calib",), "calibrate"),
+         ("sync", ("sync",), "sync"), ("reconstruct", ("recon",), "reconstruct"),
+         ("write CSV", ("export",), "write")]
+
+
+def timed(cmd, log_path, env=None):
+    """Runs cmd under /usr/bin/time -v; returns wall s, CPU s (user + system), peak RSS bytes."""
+    start = time.perf_counter()
+    with open(log_path, "w") as log:
+        proc = subprocess.run([TIME, "-v"] + cmd, stdout=log, stderr=subprocess.STDOUT, env=env)
+    wall = time.perf_counter() - start
+    text = pathlib.Path(log_path).read_text()
+    if proc.returncode != 0:
+        sys.stderr.write(text[-4000:])
+        raise SystemExit(f"failed (exit {proc.returncode}): {' '.join(cmd)}; log {log_path}")
+    rss = re.search(r"Maximum resident set size \(kbytes\): (\d+)", text)
+    user = re.search(r"User time \(seconds\): ([0-9.]+)", text)
+    system = re.search(r"System time \(seconds\): ([0-9.]+)", text)
+    if not (rss and user and system):
+        raise SystemExit(f"no 'Maximum resident set size' or CPU times in {log_path}: is {TIME} GNU time?")
+    return {"wall": wall, "cpu": float(user.group(1)) + float(system.group(1)), "rss": int(rss.group(1)) * 1024,
+            "log": text}
+
+
+def stage_times(name, run, out_dir):
+    """Seconds per STEPS entry: kinelab's from run.json, the peer's from its log."""
+    if name == "kinelab":
+        stages = {s["id"]: s["duration_s"] for s in json.loads((out_dir / "run.json").read_text())["stages"]}
+        return [sum(stages.get(i, 0.0) for i in ids) for _, ids, _ in STEPS]
+    laps = dict(re.findall(r"^(\w+)\s+([0-9.]+) s$", run["log"], flags=re.M))
+    return [float(laps.get(lap, "nan")) for _, _, lap in STEPS]
+
+
+def read_csv_with_empty_cells(path):
+    """A numeric CSV with one header row; empty cells and nan become NaN."""
+    text = pathlib.Path(path).read_text()
+    body = text.split("\n", 1)[1]
+    body = re.sub(r"(?<=,)(?=,|\n|$)", "nan", body)
+    return np.loadtxt(io.StringIO(body), delimiter=",", ndmin=2)
+
+
+def reference_dlt_ls(capture, params):
+    """pipeline_numpy.py's read, calibration and sync, then reconstruct.dlt's own estimator (the
+    inhomogeneous DLT least squares of paper eq. 2, 3x3 normal equations per point), in numpy:
+    points (samples x landmarks x 3) and residual_px. Untimed; isolates kinelab's arithmetic
+    from the estimator difference to cv2.triangulatePoints."""
+    sys.path.insert(0, str(HERE))
+    sys.dont_write_bytecode = True  # no __pycache__ in the source tree
+    import pipeline_numpy as peer
+    tracks, control, images = peer.read_capture(capture, params)
+    projections = peer.calibrate_all(params, control, images)
+    _, _, synced = peer.sync_all(params, tracks)
+    ps = [projections[c["name"]] for c in params["cameras"]]
+    u = np.stack([s[0] for s in synced], axis=-1)  # samples x landmarks x cameras
+    v = np.stack([s[1] for s in synced], axis=-1)
+    seen = ~(np.isnan(u) | np.isnan(v)).any(axis=-1)
+    rows, rhs = [], []
+    for c, p in enumerate(ps):
+        uc, vc = u[seen][:, c, None], v[seen][:, c, None]
+        rows += [p[0, :3] - uc * p[2, :3], p[1, :3] - vc * p[2, :3]]
+        rhs += [uc[:, 0] * p[2, 3] - p[0, 3], vc[:, 0] * p[2, 3] - p[1, 3]]
+    a = np.stack(rows, axis=1)  # points x 2C x 3
+    b = np.stack(rhs, axis=1)
+    xyz = np.linalg.solve(np.einsum("nij,nik->njk", a, a), np.einsum("nij,ni->nj", a, b))
+    sq = 0.0
+    for c, p in enumerate(ps):
+        pu, pv = peer.project(p, xyz)
+        sq = sq + (pu - u[seen][:, c]) ** 2 + (pv - v[seen][:, c]) ** 2
+    points = np.full(seen.shape + (3,), np.nan)
+    points[seen] = xyz
+    residual_px = np.full(seen.shape, np.nan)
+    residual_px[seen] = np.sqrt(sq / len(ps))
+    return points, residual_px
+
+
+def compare(kinelab_dir, python_dir, capture_dir, params):
+    """Differences between the two outputs, and each one's error against the truth."""
+    truth = np.load(capture_dir / "truth.npz")
+    k = read_csv_with_empty_cells(kinelab_dir / "points3d.csv")
+    p = read_csv_with_empty_cells(python_dir / "points3d.csv")
+    if k.shape != p.shape or np.any(k[:, 0] != p[:, 0]):
+        raise SystemExit(f"points3d.csv differ in shape or frames: kinelab {k.shape}, python {p.shape}")
+    if np.any(k[:, 0] != truth["k"]):
+        raise SystemExit("kinelab's frames are not the common base's samples k")
+    n = len(truth["xyz_m"])
+    kx, px = k[:, 2:].reshape(n, -1, 3), p[:, 2:].reshape(n, -1, 3)
+    k_missing, p_missing = np.isnan(kx).any(axis=2), np.isnan(px).any(axis=2)
+    both = ~k_missing & ~p_missing
+    diff = np.abs(kx[both] - px[both])
+    err_k = np.linalg.norm(kx[both] - truth["xyz_m"][both], axis=1)
+    err_p = np.linalg.norm(px[both] - truth["xyz_m"][both], axis=1)
+    kr = read_csv_with_empty_cells(kinelab_dir / "points3d_residuals.csv")
+    pr = read_csv_with_empty_cells(python_dir / "points3d_residuals.csv")
+    res_diff = np.abs(kr[:, 2::2][both] - pr[:, 2::2][both])
+    ref_points, ref_residual = reference_dlt_ls(capture_dir, params)
+    ref_missing = np.isnan(ref_points).any(axis=2)
+    ref_both = ~k_missing & ~ref_missing
+    return {
+        "ref_missing_mismatch": int((k_missing != ref_missing).sum()),
+        "ref_max_diff_m": float(np.abs(kx[ref_both] - ref_points[ref_both]).max()),
+        "ref_max_residual_diff_px": float(np.abs(kr[:, 2::2][ref_both] - ref_residual[ref_both]).max()),
+        "points": int(both.size), "reconstructed": int(both.sum()),
+        "missing_mismatch": int((k_missing != p_missing).sum()),
+        "max_diff_m": float(diff.max()), "rms_diff_m": float(np.sqrt((diff ** 2).mean())),
+        "rms_err_kinelab_m": float(np.sqrt((err_k ** 2).mean())), "max_err_kinelab_m": float(err_k.max()),
+        "rms_err_python_m": float(np.sqrt((err_p ** 2).mean())), "max_err_python_m": float(err_p.max()),
+        "max_residual_diff_px": float(res_diff.max()),
+        "mean_residual_kinelab_px": float(np.nanmean(kr[:, 2::2][both])),
+    }
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--kinelab", required=True, type=pathlib.Path, help="path of the kinelab binary")
+    parser.add_argument("--work", type=pathlib.Path, help="work folder (default: a temporary one, removed)")
+    parser.add_argument("--repeat", type=int, default=3)
+    parser.add_argument("--frames-a", type=int, default=40000, help="cam_a frames (cam_b: half)")
+    parser.add_argument("--threads", type=int,
+                        help="kinelab --threads N, and OMP/OpenBLAS threads of python (default: all cores)")
+    args = parser.parse_args()
+    kinelab = args.kinelab.resolve()
+    if not os.access(kinelab, os.X_OK):
+        raise SystemExit(f"{kinelab} is not an executable kinelab binary")
+    if not os.access(TIME, os.X_OK):
+        raise SystemExit(f"{TIME} is missing: apt-get install time")
+    work = args.work or pathlib.Path(tempfile.mkdtemp(prefix="kinelab_e2e_"))
+    work.mkdir(parents=True, exist_ok=True)
+    capture = work / "capture"
+    env = dict(os.environ)
+    if args.threads:
+        env["OMP_NUM_THREADS"] = env["OPENBLAS_NUM_THREADS"] = str(args.threads)
+    try:
+        subprocess.run([PYTHON, str(HERE / "make_capture.py"), str(capture), "--frames-a", str(args.frames_a)],
+                       check=True)
+        params = json.loads((capture / "capture.json").read_text())
+        landmarks = len(params["landmarks"])
+        data_bytes = 8 * (sum(c["frames"] * landmarks * 2 for c in params["cameras"])
+                          + params["base"]["samples"] * landmarks * 3)
+
+        runs = {"kinelab": [], "python": []}
+        steps = {"kinelab": [], "python": []}
+        for i in range(args.repeat):
+            for name in ("kinelab", "python"):
+                out = work / f"{name}_out"
+                shutil.rmtree(out, ignore_errors=True)
+                if name == "kinelab":
+                    cmd = [str(kinelab), "run", str(capture / "e2e.yaml"), "--out", str(out)]
+                    if args.threads:
+                        cmd += ["--threads", str(args.threads)]
+                else:
+                    cmd = [PYTHON, str(HERE / "pipeline_numpy.py"), str(capture), str(out)]
+                run = timed(cmd, work / f"{name}_{i + 1}.log", env)
+                runs[name].append(run)
+                steps[name].append(stage_times(name, run, out))
+                print(f"run {i + 1}/{args.repeat} {name:8s} wall {run['wall']:7.3f} s  CPU {run['cpu']:7.3f} s  "
+                      f"peak RSS {run['rss'] / 1e6:7.1f} MB", flush=True)
+
+        cmp = compare(work / "kinelab_out", work / "python_out", capture, params)
+        med = {name: {key: statistics.median(r[key] for r in runs[name]) for key in ("wall", "cpu", "rss")}
+               for name in runs}
+        t_k, t_p = med["kinelab"]["wall"], med["python"]["wall"]
+        m_k = med["kinelab"]["rss"]
+        ratio, mem_ratio = t_p / t_k, m_k / data_bytes
+        cams = ", ".join(f"{c['name']} {c['fps']:g} fps x {c['frames']}" for c in params["cameras"])
+        print()
+        print(f"End-to-end: {landmarks} landmarks, {cams}; common base {params['base']['samples']} samples = "
+              f"{params['point_frames']} point-frames; {os.cpu_count()} cores, load average "
+              f"{os.getloadavg()[0]:.1f}; medians of {args.repeat} runs")
+        print(f"data held in memory (2D inputs + 3D output, doubles): {data_bytes / 1e6:.1f} MB")
+        print(f"{'':22s}{'wall s':>10s}{'CPU s':>10s}{'peak RSS MB':>14s}{'RSS / data':>12s}")
+        for name, label in (("kinelab", "kinelab run"), ("python", "python (numpy/cv2)")):
+            m = med[name]
+            print(f"{label:22s}{m['wall']:10.3f}{m['cpu']:10.3f}{m['rss'] / 1e6:14.1f}{m['rss'] / data_bytes:12.2f}")
+        print(f"per step (s, median)  {'kinelab':>10s}{'python':>10s}{'ratio':>10s}")
+        for j, (label, _, _) in enumerate(STEPS):
+            sk = statistics.median(x[j] for x in steps["kinelab"])
+            sp = statistics.median(x[j] for x in steps["python"])
+            print(f"  {label:20s}{sk:10.3f}{sp:10.3f}{(sp / sk if sk > 0 else float('inf')):10.1f}")
+        rest_k = t_k - statistics.median(sum(x) for x in steps["kinelab"])
+        rest_p = t_p - statistics.median(sum(x) for x in steps["python"])
+        print(f"  {'start-up, exit':20s}{rest_k:10.3f}{rest_p:10.3f}   (wall minus the steps; python: imports)")
+        print(f"speed ratio python / kinelab: {ratio:.1f}x (target >= {SPEED_TARGET:g}x: "
+              f"{'met' if ratio >= SPEED_TARGET else 'MISSED'})")
+        print(f"CPU-time ratio python / kinelab: {med['python']['cpu'] / med['kinelab']['cpu']:.1f}x (user + system; "
+              f"less sensitive to other load, but blind to kinelab's use of several cores)")
+        print(f"kinelab peak RSS / data size: {mem_ratio:.2f} (target < {MEMORY_TARGET:g}: "
+              f"{'met' if mem_ratio < MEMORY_TARGET else 'MISSED'})")
+        print(f"agreement: {cmp['reconstructed']} of {cmp['points']} points reconstructed by both, "
+              f"{cmp['missing_mismatch']} missing in one only; max |kinelab - python| {cmp['max_diff_m'] * 1e3:.3g} mm "
+              f"(RMS {cmp['rms_diff_m'] * 1e3:.3g} mm), max residual difference {cmp['max_residual_diff_px']:.3g} px")
+        print(f"error vs truth: kinelab RMS {cmp['rms_err_kinelab_m'] * 1e3:.3f} mm (max "
+              f"{cmp['max_err_kinelab_m'] * 1e3:.2f}), python RMS {cmp['rms_err_python_m'] * 1e3:.3f} mm (max "
+              f"{cmp['max_err_python_m'] * 1e3:.2f}); mean RMS reprojection residual "
+              f"{cmp['mean_residual_kinelab_px']:.3f} px")
+        print(f"same steps with reconstruct.dlt's estimator (DLT least squares) in numpy: max |kinelab - numpy| "
+              f"{cmp['ref_max_diff_m']:.3g} m, max residual difference {cmp['ref_max_residual_diff_px']:.3g} px, "
+              f"{cmp['ref_missing_mismatch']} missing in one only")
+        limit = AGREEMENT_FRACTION * cmp["rms_err_kinelab_m"]
+        if cmp["missing_mismatch"] or not cmp["max_diff_m"] < limit:
+            raise SystemExit(f"kinelab and python disagree (limit {limit * 1e3:.3g} mm, missing mismatch "
+                             f"{cmp['missing_mismatch']}); outputs in {work}")
+        if cmp["ref_missing_mismatch"] or not cmp["ref_max_diff_m"] < REFERENCE_LIMIT_M:
+            raise SystemExit(f"kinelab and the numpy DLT least squares disagree (limit {REFERENCE_LIMIT_M:g} m); "
+                             f"outputs in {work}")
+    finally:
+        if args.work is None:
+            shutil.rmtree(work, ignore_errors=True)
+
+
+if __name__ == "__main__":
+    main()
