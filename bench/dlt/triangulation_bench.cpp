@@ -10,6 +10,8 @@
 // Prints each time and the throughput ratios at the end. Timings are not asserted anywhere.
 #include <benchmark/benchmark.h>
 
+#include "support/peer_run.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -206,20 +208,11 @@ std::string run_numpy(int cams) {
              static_cast<std::streamsize>(d.out.residual_px.size() * sizeof(double)));
   }
   const std::string cmd = std::string(KINELAB_BENCH_PYTHON) + " " + KINELAB_BENCH_NUMPY_SCRIPT + " " + file.string();
-  std::string out;
-  if (FILE* pipe = popen(cmd.c_str(), "r")) {
-    char buf[512];
-    while (std::fgets(buf, sizeof buf, pipe)) out += buf;
-    pclose(pipe);
-  }
+  const std::string out = kinelab::bench::run_peer(cmd);
   std::filesystem::remove(file);
   return out;
 }
 
-double field(const std::string& text, const std::string& key) {
-  const auto at = text.find(key + "=");
-  return at == std::string::npos ? std::nan("") : std::stod(text.substr(at + key.size() + 1));
-}
 
 }  // namespace
 
@@ -265,11 +258,11 @@ int main(int argc, char** argv) {
     const std::string k1 = name(cams, "kinelab/threads:1"), kn = name(cams, "kinelab/threads:" + std::to_string(hw));
     const std::string cv = cams == 2 ? name(2, "opencv/triangulatePoints") : name(cams, "opencv/SVD::solveZ");
     const std::string np_out = run_numpy(cams);
-    const double np = field(np_out, "seconds");
+    const double np = kinelab::bench::peer_field(np_out, "seconds");
     std::printf("%-5d %11.4f %11.4f %11.4f %11.4f %11.4f %11.4f | %11.1f %11.1f %11.1f %10.1e\n", cams,
                 reporter.wall[k1], reporter.cpu[k1], reporter.wall[kn], reporter.wall[cv], reporter.cpu[cv], np,
                 reporter.wall[cv] / reporter.wall[kn], reporter.cpu[cv] / reporter.cpu[k1], np / reporter.wall[kn],
-                field(np_out, "max_diff_m"));
+                kinelab::bench::peer_field(np_out, "max_diff_m"));
     if (std::isnan(np)) std::printf("  numpy script output: %s\n", np_out.c_str());
   }
   std::printf(

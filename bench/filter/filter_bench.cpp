@@ -4,6 +4,8 @@
 // (CPU time on both sides, so that other load on the machine does not skew the ratio).
 #include <benchmark/benchmark.h>
 
+#include "support/peer_run.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -57,22 +59,7 @@ void BM_ResidualAnalysis(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(kinelab::math::residual_analysis({col}, kFs));
 }
 
-class RecordingReporter : public benchmark::ConsoleReporter {
- public:
-  void ReportRuns(const std::vector<Run>& runs) override {
-    for (const auto& r : runs)
-      if (r.iterations > 0) seconds[r.benchmark_name()] = r.cpu_accumulated_time / static_cast<double>(r.iterations);
-    ConsoleReporter::ReportRuns(runs);
-  }
-  /// CPU seconds per iteration of the run whose name starts with `prefix` (Google Benchmark
-  /// appends "/min_time:..." to the registered name).
-  double cpu_s(const std::string& prefix) const {
-    for (const auto& [name, s] : seconds)
-      if (name.rfind(prefix, 0) == 0) return s;
-    return std::nan("");
-  }
-  std::map<std::string, double> seconds;
-};
+using kinelab::bench::RecordingReporter;
 
 std::string run_scipy(Eigen::Index frames) {
   const Eigen::MatrixXd& x = capture(frames);
@@ -86,20 +73,11 @@ std::string run_scipy(Eigen::Index frames) {
     os.write(reinterpret_cast<const char*>(y.data()), static_cast<std::streamsize>(y.size() * sizeof(double)));
   }
   const std::string cmd = std::string(KINELAB_BENCH_PYTHON) + " " + KINELAB_BENCH_SCIPY_SCRIPT + " " + file.string();
-  std::string out;
-  if (FILE* pipe = popen(cmd.c_str(), "r")) {
-    char buf[512];
-    while (std::fgets(buf, sizeof buf, pipe)) out += buf;
-    pclose(pipe);
-  }
+  const std::string out = kinelab::bench::run_peer(cmd);
   std::filesystem::remove(file);
   return out;
 }
 
-double field(const std::string& text, const std::string& key) {
-  const auto at = text.find(key + "=");
-  return at == std::string::npos ? std::nan("") : std::stod(text.substr(at + key.size() + 1));
-}
 
 }  // namespace
 
@@ -124,7 +102,7 @@ int main(int argc, char** argv) {
     const double kf = reporter.cpu_s("kinelab/filtfilt/frames:" + s + "/");
     const double kr = reporter.cpu_s("kinelab/residual/frames:" + s + "/");
     const std::string out = run_scipy(n);
-    const double sf = field(out, "seconds_filtfilt"), sr = field(out, "seconds_residual"), diff = field(out, "max_diff");
+    const double sf = kinelab::bench::peer_field(out, "seconds_filtfilt"), sr = kinelab::bench::peer_field(out, "seconds_residual"), diff = kinelab::bench::peer_field(out, "max_diff");
     std::printf("%-8lld %13.5f %13.5f %9.2f %13.5f %13.5f %9.2f %10.1e\n", static_cast<long long>(n), kf, sf, sf / kf, kr,
                 sr, sr / kr, diff);
     if (std::isnan(sf)) std::printf("  scipy script output: %s\n", out.c_str());

@@ -14,6 +14,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include "support/peer_run.hpp"
+
 #include <kinelab/io/csv_table.hpp>
 #include <kinelab/io/points3d_csv.hpp>
 
@@ -120,30 +122,8 @@ void BM_WritePoints3d(benchmark::State& state) {
   state.counters["points"] = static_cast<double>(p.frames() * kLandmarks);
 }
 
-class RecordingReporter : public benchmark::ConsoleReporter {
- public:
-  void ReportRuns(const std::vector<Run>& runs) override {
-    for (const auto& r : runs)
-      if (r.iterations > 0) {
-        seconds[r.benchmark_name()] = r.real_accumulated_time / static_cast<double>(r.iterations);
-        cpu[r.benchmark_name()] = r.cpu_accumulated_time / static_cast<double>(r.iterations);
-      }
-    ConsoleReporter::ReportRuns(runs);
-  }
-  static double find(const std::map<std::string, double>& m, const std::string& prefix) {
-    for (const auto& [name, s] : m)
-      if (name.rfind(prefix, 0) == 0) return s;
-    return std::nan("");
-  }
-  double real_s(const std::string& prefix) const { return find(seconds, prefix); }
-  double cpu_s(const std::string& prefix) const { return find(cpu, prefix); }
-  std::map<std::string, double> seconds, cpu;
-};
+using kinelab::bench::RecordingReporter;
 
-double field(const std::string& text, const std::string& key) {
-  const auto at = text.find(key + "=");
-  return at == std::string::npos ? std::nan("") : std::stod(text.substr(at + key.size() + 1));
-}
 
 }  // namespace
 
@@ -160,16 +140,11 @@ int main(int argc, char** argv) {
   const std::string cmd = std::string(KINELAB_BENCH_PYTHON) + " " + KINELAB_BENCH_NUMPY_SCRIPT + " " + a.string() +
                           " " + b.string() + " " + std::to_string(kFrames3d) + " " + std::to_string(kLandmarks) + " " +
                           work_dir().string();
-  std::string out;
-  if (FILE* pipe = popen(cmd.c_str(), "r")) {
-    char buf[512];
-    while (std::fgets(buf, sizeof buf, pipe)) out += buf;
-    pclose(pipe);
-  }
+  const std::string out = kinelab::bench::run_peer(cmd);
   const double kr = reporter.real_s("kinelab/read_points2d/1.8M/threads/1/"), kw = reporter.real_s("kinelab/write_points3d/1.2M/threads/1/");
   const double kcr = reporter.cpu_s("kinelab/read_points2d/1.8M/threads/1/"), kcw = reporter.cpu_s("kinelab/write_points3d/1.2M/threads/1/");
-  const double nr = field(out, "seconds_read"), nw = field(out, "seconds_write");
-  const double ncr = field(out, "cpu_read"), ncw = field(out, "cpu_write");
+  const double nr = kinelab::bench::peer_field(out, "seconds_read"), nw = kinelab::bench::peer_field(out, "seconds_write");
+  const double ncr = kinelab::bench::peer_field(out, "cpu_read"), ncw = kinelab::bench::peer_field(out, "cpu_write");
   std::printf("\nCSV I/O, one thread, files in %s (wall s | CPU s; x numpy = numpy time / kinelab time)\n",
               work_dir().c_str());
   std::printf("%-44s %9s %9s %8s | %9s %9s %8s\n", "", "kinelab", "numpy", "x numpy", "kinelab", "numpy", "x numpy");

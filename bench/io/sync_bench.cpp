@@ -12,6 +12,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include "support/peer_run.hpp"
+
 #include "rate_unification.hpp"
 
 namespace {
@@ -54,28 +56,8 @@ void BM_Resample(benchmark::State& state) {
   state.counters["samples"] = static_cast<double>(b.samples() * kLandmarks);
 }
 
-class RecordingReporter : public benchmark::ConsoleReporter {
- public:
-  void ReportRuns(const std::vector<Run>& runs) override {
-    for (const auto& r : runs)
-      if (r.iterations > 0) {
-        real[r.benchmark_name()] = r.real_accumulated_time / static_cast<double>(r.iterations);
-        cpu[r.benchmark_name()] = r.cpu_accumulated_time / static_cast<double>(r.iterations);
-      }
-    ConsoleReporter::ReportRuns(runs);
-  }
-  static double find(const std::map<std::string, double>& m, const std::string& prefix) {
-    for (const auto& [name, s] : m)
-      if (name.rfind(prefix, 0) == 0) return s;
-    return std::nan("");
-  }
-  std::map<std::string, double> real, cpu;
-};
+using kinelab::bench::RecordingReporter;
 
-double field(const std::string& text, const std::string& key) {
-  const auto at = text.find(key + "=");
-  return at == std::string::npos ? std::nan("") : std::stod(text.substr(at + key.size() + 1));
-}
 
 }  // namespace
 
@@ -101,17 +83,12 @@ int main(int argc, char** argv) {
     os.write(reinterpret_cast<const char*>(out.uv_px.data()), static_cast<std::streamsize>(out.uv_px.size() * sizeof(double)));
   }
   const std::string cmd = std::string(KINELAB_BENCH_PYTHON) + " " + KINELAB_BENCH_SCIPY_SCRIPT + " " + file.string();
-  std::string text;
-  if (FILE* pipe = popen(cmd.c_str(), "r")) {
-    char buf[512];
-    while (std::fgets(buf, sizeof buf, pipe)) text += buf;
-    pclose(pipe);
-  }
+  const std::string text = kinelab::bench::run_peer(cmd);
   std::filesystem::remove(file);
   const double k1 = RecordingReporter::find(reporter.cpu, "kinelab/resample/threads/1/");
   const double w1 = RecordingReporter::find(reporter.real, "kinelab/resample/threads/1/");
   const double w2 = RecordingReporter::find(reporter.real, "kinelab/resample/threads/2/");
-  const double s = field(text, "seconds"), diff = field(text, "max_diff");
+  const double s = kinelab::bench::peer_field(text, "seconds"), diff = kinelab::bench::peer_field(text, "max_diff");
   std::printf("\nRate unification, 30 landmarks x 20000 frames at 75 fps -> %lld samples at 150 Hz\n",
               static_cast<long long>(b.samples()));
   std::printf("kinelab 1 thread: %.4f s CPU (%.4f s wall), 2 threads: %.4f s wall; scipy CubicSpline: %.4f s CPU; "
