@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <kinelab/io/csv_table.hpp>
+
 #include "plugin_harness.hpp"
 #include "support/test_support.hpp"
 
@@ -149,6 +151,44 @@ TEST(InputPoints3d, NeedsFpsWithoutTimeColumn) {
   const auto p = kinelab::test::outputs_of<Points3D>(out, "points").at(0);
   EXPECT_EQ(p->fps, 200.0);
   EXPECT_DOUBLE_EQ(p->at(0, 0).y(), 0.002);
+}
+
+}  // namespace
+
+namespace {
+
+// `decimals: 6` writes positions with 6 digits after the point (within half a micrometre
+// of the exact value) and residuals with 4; events go to events.csv in time order.
+TEST(ExportCsv, DecimalsAndEvents) {
+  kinelab::test::TempDir dir;
+  TestContext ctx(dir.path());
+  const auto points = sample_points(100.0);
+  auto events = std::make_shared<kinelab::EventList>();
+  events->events = {{"touchdown", 0.9, "right_toe, low"}, {"takeoff", 0.3, "left_toe"}};
+  LoadedPlugin exporter("export_csv");
+  kinelab::test::run_plugin(exporter, {{"decimals", kinelab::Value(6)}},
+                            {{"points", kinelab::Data(points)},
+                             {"events", kinelab::Data(std::shared_ptr<const kinelab::EventList>(events))}},
+                            ctx);
+  const auto table = kinelab::io::read_csv(dir / "points3d.csv");
+  ASSERT_EQ(table.rows, 400u);
+  for (std::size_t r = 0; r < table.rows; ++r)
+    for (Eigen::Index l = 0; l < 2; ++l)
+      for (int a = 0; a < 3; ++a) {
+        const double want = points->xyz_m(static_cast<Eigen::Index>(r), 3 * l + a);
+        const double got = table.at(r, 2 + static_cast<std::size_t>(3 * l + a));
+        if (std::isnan(want)) {
+          EXPECT_TRUE(std::isnan(got));
+        } else {
+          EXPECT_LE(std::abs(got - want), 0.5e-6 + 1e-15);
+        }
+      }
+  const std::string text = kinelab::test::read_file(dir / "points3d.csv");
+  const auto second = text.substr(text.find('\n') + 1, text.find('\n', text.find('\n') + 1) - text.find('\n') - 1);
+  const auto cell = second.substr(second.rfind(',') + 1);  // the row's last Z
+  EXPECT_EQ(cell.size() - cell.find('.') - 1, 6u) << second;
+  EXPECT_EQ(kinelab::test::read_file(dir / "events.csv"),
+            "time_s,event,detail\n0.3,takeoff,left_toe\n0.9,touchdown,\"right_toe, low\"\n");
 }
 
 }  // namespace
