@@ -41,7 +41,8 @@ __attribute__((target("sha,sse4.1,ssse3"))) void compress_shani(std::uint32_t h[
   for (; count > 0; --count, p += 64) {
     const __m128i abef = state0, cdgh = state1;
     __m128i m[4];
-    for (int g = 0; g < 16; ++g) {  // four rounds per group
+#pragma GCC unroll 16
+    for (int g = 0; g < 16; ++g) {  // four rounds per group; unrolled, m[] stays in registers
       if (g < 4) m[g] = _mm_shuffle_epi8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p + 16 * g)), byte_swap);
       __m128i msg = _mm_add_epi32(m[g % 4], _mm_loadu_si128(reinterpret_cast<const __m128i*>(kK + 4 * g)));
       state1 = _mm_sha256rnds2_epu32(state1, state0, msg);

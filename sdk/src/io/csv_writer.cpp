@@ -1,6 +1,8 @@
 #include "kinelab/io/csv_writer.hpp"
 
+#include <array>
 #include <charconv>
+#include <cstring>
 #include <cmath>
 #include <ostream>
 
@@ -16,6 +18,19 @@ void append_number(std::string& out, double value) {
   out.append(buffer, ptr);
 }
 
+namespace {
+// "00" "01" ... "99": the digits of 0..99, two at a time.
+constexpr auto kDigitPairsArray = [] {
+  std::array<char, 200> a{};
+  for (int i = 0; i < 100; ++i) {
+    a[2 * i] = static_cast<char>('0' + i / 10);
+    a[2 * i + 1] = static_cast<char>('0' + i % 10);
+  }
+  return a;
+}();
+const char* const kDigitPairs = kDigitPairsArray.data();
+}  // namespace
+
 void append_fixed(std::string& out, double value, int decimals) {
   if (std::isnan(value)) return;
   static constexpr double kPow10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9,
@@ -26,26 +41,32 @@ void append_fixed(std::string& out, double value, int decimals) {
     append_number(out, value);
     return;
   }
-  // Integer arithmetic: the digits of round(value * 10^d), with the point put back in.
-  auto units = static_cast<std::int64_t>(scaled);
-  if (units < 0) {
-    out.push_back('-');
-    units = -units;
+  // Integer arithmetic: the digits of round(value * 10^d), written right to left into a
+  // local buffer with the point put back in, then appended once.
+  const bool negative = scaled < 0;
+  auto units = static_cast<std::uint64_t>(negative ? -scaled : scaled);
+  char buf[40];
+  char* end = buf + sizeof buf;
+  char* p = end;
+  int k = 0;
+  for (; k + 2 <= decimals; k += 2) {  // two digits per division
+    p -= 2;
+    std::memcpy(p, kDigitPairs + 2 * (units % 100), 2);
+    units /= 100;
   }
-  char digits[24];
-  auto [end, ec] = std::to_chars(digits, digits + sizeof digits, units);
-  const auto n = static_cast<int>(end - digits);
-  if (n <= decimals) {
-    out.append("0.");
-    out.append(static_cast<std::size_t>(decimals - n), '0');
-    out.append(digits, end);
-    return;
+  if (k < decimals) {
+    *--p = static_cast<char>('0' + units % 10);
+    units /= 10;
   }
-  out.append(digits, static_cast<std::size_t>(n - decimals));
-  if (decimals > 0) {
-    out.push_back('.');
-    out.append(digits + (n - decimals), end);
+  if (decimals > 0) *--p = '.';
+  while (units >= 10) {
+    p -= 2;
+    std::memcpy(p, kDigitPairs + 2 * (units % 100), 2);
+    units /= 100;
   }
+  if (units > 0 || *p == '.' || p == end) *--p = static_cast<char>('0' + units);
+  if (negative) *--p = '-';
+  out.append(p, static_cast<std::size_t>(end - p));
 }
 
 void append_number(std::string& out, std::int64_t value) {
