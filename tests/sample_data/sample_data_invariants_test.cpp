@@ -133,7 +133,7 @@ TEST(SampleData, ImageFilesHaveTheModelLandmarksAndOnlyTheDocumentedGaps) {
 
 TEST(SampleData, ModelFileListsTheSameLandmarks) {
   const auto model = kinelab::test::source_dir() / "configs" / "models" / "hurdler.yaml";
-  if (!std::filesystem::exists(model)) GTEST_SKIP() << model << " does not exist yet";
+  ASSERT_TRUE(std::filesystem::exists(model)) << model;
   const YAML::Node root = YAML::LoadFile(model.string());
   std::set<std::string> names;
   for (const auto& n : root["landmarks"]) names.insert(n.as<std::string>());
