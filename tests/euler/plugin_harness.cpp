@@ -2,8 +2,7 @@
 
 #include <stdexcept>
 
-#include <boost/dll/alias.hpp>
-
+#include "support/stock_plugin.hpp"
 #include "support/test_support.hpp"
 
 namespace kinelab::test {
@@ -54,23 +53,12 @@ bool StageRun::logged(LogLevel level, const std::string& text) const {
   return false;
 }
 
-LoadedPlugin::LoadedPlugin(const std::string& target)
-    : library_(binary_dir() / "lib" / "kinelab" / "plugins" / ("kinelab-" + target + ".so")) {
-  auto factory = library_.get_alias<PluginFactory>("kinelab_create_plugin");
-  plugin_ = factory();
-}
+LoadedPlugin::LoadedPlugin(const std::string& target) : plugin_(load_stock_plugin(target)) {}
 
-LoadedPlugin::~LoadedPlugin() { plugin_.reset(); }
+LoadedPlugin::~LoadedPlugin() = default;
 
 Params LoadedPlugin::params(std::map<std::string, Value> given) const {
-  for (const auto& [name, value] : given) {
-    bool declared = false;
-    for (const auto& spec : plugin_->info().params) declared = declared || spec.name == name;
-    if (!declared) throw Error("test: plugin " + plugin_->info().name + " declares no parameter '" + name + "'");
-  }
-  for (const auto& spec : plugin_->info().params)
-    if (!given.count(spec.name) && spec.default_) given[spec.name] = *spec.default_;
-  return Params(std::move(given));
+  return params_with_defaults(plugin_->info(), std::move(given));
 }
 
 std::unique_ptr<Stage> LoadedPlugin::create(std::map<std::string, Value> given, const BodyModel* model) const {

@@ -1,14 +1,11 @@
 #pragma once
-// Loads a built metric plugin (lib/kinelab/plugins/kinelab-<target>.so) the way the host
-// does, fills defaults from its ParamSpecs and runs one stage on given Points3D, recording
-// the log. Used by the plugin tests of tests/euler.
+// Runs a built metric plugin (support/stock_plugin.hpp loads it and fills defaults from its
+// ParamSpecs) on given Points3D, recording the log. Used by the plugin tests of tests/euler.
 #include <map>
 #include <memory>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <boost/dll/shared_library.hpp>
 
 #include <kinelab/kinelab.hpp>
 
@@ -30,7 +27,7 @@ struct StageRun {
   bool logged(LogLevel level, const std::string& text) const;
 };
 
-/// A loaded plugin library and its plugin object (destroyed before the library).
+/// A loaded stock plugin (its library stays loaded until the process exits).
 class LoadedPlugin {
  public:
   /// Loads <build>/lib/kinelab/plugins/kinelab-<target>.so, e.g. target "metric_euler".
@@ -41,8 +38,8 @@ class LoadedPlugin {
 
   /// The plugin.
   const Plugin& plugin() const { return *plugin_; }
-  /// Params as the host would hand them: `given` plus the declared defaults. Throws Error
-  /// for a parameter the plugin does not declare.
+  /// Params as the host would hand them: `given` plus the declared defaults. Throws
+  /// std::runtime_error for a parameter the plugin does not declare or a required one not given.
   Params params(std::map<std::string, Value> given) const;
   /// create() with `given` params and `model` (may be null).
   std::unique_ptr<Stage> create(std::map<std::string, Value> given, const BodyModel* model = nullptr) const;
@@ -51,7 +48,6 @@ class LoadedPlugin {
                const BodyModel* model = nullptr) const;
 
  private:
-  boost::dll::shared_library library_;
   std::unique_ptr<Plugin> plugin_;
 };
 

@@ -4,49 +4,16 @@
 #include <mutex>
 #include <stdexcept>
 
-#include <boost/dll/import.hpp>
-#include <boost/dll/shared_library.hpp>
-
+#include "support/stock_plugin.hpp"
 #include "support/test_support.hpp"
 
 namespace kinelab::test {
-namespace {
-
-/// Libraries loaded so far; never unloaded (see the header).
-boost::dll::shared_library& library(const std::string& target) {
-  static std::mutex mutex;
-  static auto* libraries = new std::map<std::string, boost::dll::shared_library>();
-  std::lock_guard<std::mutex> lock(mutex);
-  auto it = libraries->find(target);
-  if (it == libraries->end()) {
-    const auto file = binary_dir() / "lib" / "kinelab" / "plugins" / ("kinelab-" + target + ".so");
-    it = libraries->emplace(target, boost::dll::shared_library(file, boost::dll::load_mode::rtld_now)).first;
-  }
-  return it->second;
-}
-
-}  // namespace
-
-LoadedPlugin::LoadedPlugin(const std::string& target) {
-  auto& lib = library(target);
-  auto& factory = lib.get_alias<PluginFactory>("kinelab_create_plugin");
-  plugin_ = factory();
-}
+LoadedPlugin::LoadedPlugin(const std::string& target) : plugin_(load_stock_plugin(target)) {}
 
 LoadedPlugin::~LoadedPlugin() = default;
 
 std::unique_ptr<Stage> LoadedPlugin::create(std::map<std::string, Value> values) const {
-  for (const auto& spec : info().params) {
-    if (values.count(spec.name)) continue;
-    if (spec.default_) values.emplace(spec.name, *spec.default_);
-    else if (spec.required_) throw std::runtime_error("test sets no value for required parameter " + spec.name);
-  }
-  for (const auto& [name, value] : values) {
-    bool declared = false;
-    for (const auto& spec : info().params) declared = declared || spec.name == name;
-    if (!declared) throw std::runtime_error("test sets undeclared parameter " + name);
-  }
-  return plugin_->create(Params(std::move(values)), StageSetup{"test", source_dir(), nullptr});
+  return plugin_->create(params_with_defaults(info(), std::move(values)), StageSetup{"test", source_dir(), nullptr});
 }
 
 class TestContext::KeepingLogger final : public Logger {
