@@ -28,6 +28,12 @@ target_compile_features(kinelab_sdk PUBLIC cxx_std_20)
 target_compile_definitions(kinelab_sdk PUBLIC BOOST_DLL_USE_STD_FS)
 target_link_libraries(kinelab_sdk PUBLIC Eigen3::Eigen Boost::headers ${CMAKE_DL_LIBS} Threads::Threads
                                   PRIVATE $<BUILD_INTERFACE:kinelab_warnings>)
+# The triangulation kernels promise the same bits for a point whichever kernel (general or
+# dense, 4 or 8 lanes, baseline, AVX2 or AVX-512) computes it: no FMA contraction (AVX-512
+# has FMA instructions, and GNU C++ contracts by default). Their square roots of non-negative
+# or NaN means need no errno, which lets them stay inline instructions.
+set_source_files_properties(src/math/dlt_triangulation.cpp src/math/dlt_triangulation_dense.cpp
+  PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno")
 
 include(cmake/kinelabPlugin.cmake)
 

@@ -1,6 +1,8 @@
 // Triangulation of 2, 4 and 16 cameras × 1e6 point-frames (33 334 frames × 30 landmarks):
 //  - kinelab: dlt::triangulate_tracks over the cameras' contiguous frame arrays, RMS
-//    reprojection residual and cameras used computed, on 1 and on all hardware threads;
+//    reprojection residual and cameras used computed, on 1 and on all hardware threads (the
+//    dense SIMD kernel; which instruction set is printed, and KINELAB_TRIANGULATION_KERNEL
+//    picks a narrower one);
 //  - OpenCV: cv::triangulatePoints for 2 cameras (its only multi-point triangulation; input
 //    pre-packed into 2×N matrices outside the timing, no residuals, no dehomogenisation), and
 //    for 4 and 16 cameras, which OpenCV's core has no function for, the N-view DLT that
@@ -229,9 +231,11 @@ int main(int argc, char** argv) {
           ->UseRealTime()
           ->MeasureProcessCPUTime();
     if (cams == 2)
+      // One call is ~1-2 s and varies by up to 1.5x between runs: the median of 3.
       benchmark::RegisterBenchmark(name(2, "opencv/triangulatePoints").c_str(), BM_OpenCvTriangulatePoints)
           ->Unit(benchmark::kMillisecond)
-          ->Iterations(2)
+          ->Iterations(1)
+          ->Repetitions(3)
           ->UseRealTime()
           ->MeasureProcessCPUTime();
     else
@@ -247,10 +251,10 @@ int main(int argc, char** argv) {
   benchmark::RunSpecifiedBenchmarks(&reporter);
 
   std::printf(
-      "\nTriangulation of %lld point-frames; kinelab computes the RMS residual and cameras used, OpenCV "
-      "neither.\nwall = elapsed seconds, cpu = process CPU seconds (all threads). OpenCV for 4 and 16 "
+      "\nTriangulation of %lld point-frames (kinelab kernel: %s); kinelab computes the RMS residual and cameras "
+      "used, OpenCV neither.\nwall = elapsed seconds, cpu = process CPU seconds (all threads). OpenCV for 4 and 16 "
       "cameras: per-point cv::SVD::solveZ (no N-view function in OpenCV core).\n",
-      static_cast<long long>(kPoints));
+      static_cast<long long>(kPoints), std::string(dlt::triangulation_kernel()).c_str());
   std::printf("%-5s %11s %11s %11s %11s %11s %11s | %11s %11s %11s %10s\n", "cams", "kl 1T wall", "kl 1T cpu",
               ("kl " + std::to_string(hw) + "T wall").c_str(), "cv wall", "cv cpu", "numpy wall", "xCV wall",
               "xCV 1T cpu", "xnumpy", "numpy diff");

@@ -11,6 +11,11 @@
 // bit for bit that of the point alone (triangulate_point runs the same code on one lane).
 // The rare points whose residual calls for dropping a camera continue in a scalar loop.
 // Fixed-size storage only: nothing is allocated per point.
+//
+// This general kernel serves any layout and lens terms. The common case (11-parameter
+// cameras that all hold the output's landmarks in order) goes to the dense kernel in
+// dlt_triangulation_dense.cpp, which runs this arithmetic on one stream of points, 8 at a time
+// with AVX-512, and hands back to triangulate_observed() the points it cannot finish.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -20,6 +25,7 @@
 #include <vector>
 
 #include "dlt_lens_inline.hpp"
+#include "dlt_triangulation_dense.hpp"
 #include "kinelab/error.hpp"
 #include "kinelab/math/dlt.hpp"
 
@@ -378,6 +384,48 @@ void check_weights(std::span<const double> weights, std::size_t cameras, const c
       throw DataError(std::string(where) + ": camera weights must be positive and finite");
 }
 
+/// True when every camera is an 11-parameter one and holds the output's landmarks in order
+/// with nothing in between (u of landmark l at column 2l, rows of 2 · landmarks doubles): the
+/// points then form one stream for the dense kernel.
+bool dense_layout(std::span<const TriangulationCamera> cameras, std::span<const TrackView> tracks,
+                  Eigen::Index landmarks) {
+  for (std::size_t c = 0; c < cameras.size(); ++c) {
+    if (cameras[c].lens.active || tracks[c].row_stride != 2 * landmarks) return false;
+    for (Eigen::Index l = 0; l < landmarks; ++l)
+      if (tracks[c].u_column[static_cast<std::size_t>(l)] != 2 * l) return false;
+  }
+  return true;
+}
+
+/// Runs work(b, e) over [0, n) split into at most `threads` chunks whose starts are multiples
+/// of `align`, with at least ~1e4 points per thread (`points_per_item` points per item) to pay
+/// for starting it; the calling thread takes the first chunk.
+template <class Work>
+void split_work(Eigen::Index n, Eigen::Index align, unsigned threads, const Work& work,
+                Eigen::Index points_per_item = 1) {
+  const auto max_useful = static_cast<unsigned>(std::max<Eigen::Index>(1, n * points_per_item / 10000));
+  const unsigned n_threads =
+      std::max(1u, std::min({threads, max_useful, static_cast<unsigned>(std::max<Eigen::Index>(n / align, 1))}));
+  if (n_threads == 1) {
+    work(0, n);
+    return;
+  }
+  std::vector<std::thread> pool;
+  pool.reserve(n_threads - 1);
+  const Eigen::Index chunk = ((n + n_threads - 1) / n_threads + align - 1) / align * align;
+  for (unsigned t = 1; t < n_threads; ++t) {
+    const Eigen::Index b = std::min(n, chunk * t), e = std::min(n, chunk * (t + 1));
+    if (b >= e) break;
+    try {
+      pool.emplace_back(work, b, e);
+    } catch (const std::system_error&) {
+      work(b, e);  // no thread available: do this chunk here
+    }
+  }
+  work(0, std::min(n, chunk));
+  for (auto& th : pool) th.join();
+}
+
 }  // namespace
 
 TriangulationCamera make_triangulation_camera(const CameraCalibration& camera) {
@@ -398,11 +446,16 @@ TriangulationResult triangulate_point(std::span<const TriangulationCamera> camer
   const int ncam = static_cast<int>(cameras.size());
   double w[kMax];
   for (int c = 0; c < ncam; ++c) w[c] = weights.empty() ? 1.0 : weights[static_cast<std::size_t>(c)];
+  return detail::triangulate_observed(cameras.data(), w, ncam, uv_px.data(), options);
+}
+
+TriangulationResult detail::triangulate_observed(const TriangulationCamera* cams, const double* weights, int ncam,
+                                                 const double* uv, const TriangulationOptions& options) {
   // Lane 0 of a block whose other lanes see nothing: the same code, so the same bits, as
   // triangulate_tracks.
   Block k;
-  solve_single(cameras.data(), w, ncam, uv_px.data(), k);
-  return finish_lane(cameras.data(), w, ncam, k, 0, options);
+  solve_single(cams, weights, ncam, uv, k);
+  return finish_lane(cams, weights, ncam, k, 0, options);
 }
 
 void triangulate_tracks(std::span<const TriangulationCamera> cameras, std::span<const TrackView> tracks,
@@ -442,31 +495,16 @@ void triangulate_tracks(std::span<const TriangulationCamera> cameras, std::span<
   std::uint8_t* used = out.cameras_used.data();
   const int floor_cameras = std::max(options.min_cameras, 2);
 
-  const RowsJob job{ncam, cams, w, base, stride, column, landmarks, xyz, residual, used, &options, floor_cameras};
-  auto work = [&job](Eigen::Index f0, Eigen::Index f1) { triangulate_rows(job, f0, f1); };
-
-  // Enough points per thread to pay for starting it (~1e4 point-frames).
-  const Eigen::Index points = frames * landmarks;
-  const auto max_useful = static_cast<unsigned>(std::max<Eigen::Index>(1, points / 10000));
-  const unsigned n_threads =
-      std::max(1u, std::min({threads, max_useful, static_cast<unsigned>(std::max<Eigen::Index>(frames, 1))}));
-  if (n_threads == 1) {
-    work(0, frames);
+  if (dense_layout(cameras, tracks, landmarks)) {
+    triangulation_kernel();  // refuses an unknown KINELAB_TRIANGULATION_KERNEL before any thread starts
+    // One stream of points; thread chunks are whole blocks of 8 (the widest kernel's).
+    const detail::DenseJob job{ncam, cams, w, base, xyz, residual, used, &options};
+    split_work(frames * landmarks, 8, threads, [&job](Eigen::Index p0, Eigen::Index p1) { detail::triangulate_dense(job, p0, p1); });
     return;
   }
-  std::vector<std::thread> pool;
-  pool.reserve(n_threads - 1);
-  const Eigen::Index chunk = (frames + n_threads - 1) / n_threads;
-  for (unsigned t = 1; t < n_threads; ++t) {
-    const Eigen::Index f0 = std::min(frames, chunk * t), f1 = std::min(frames, chunk * (t + 1));
-    try {
-      pool.emplace_back(work, f0, f1);
-    } catch (const std::system_error&) {
-      work(f0, f1);  // no thread available: do this chunk here
-    }
-  }
-  work(0, std::min(frames, chunk));
-  for (auto& th : pool) th.join();
+  const RowsJob job{ncam, cams, w, base, stride, column, landmarks, xyz, residual, used, &options, floor_cameras};
+  split_work(frames, 1, threads, [&job](Eigen::Index f0, Eigen::Index f1) { triangulate_rows(job, f0, f1); },
+             std::max<Eigen::Index>(landmarks, 1));
 }
 
 }  // namespace kinelab::dlt

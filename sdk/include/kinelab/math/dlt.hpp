@@ -57,12 +57,15 @@
 /// and the projection (with lens terms) of the solution. With `max_residual_px` set, while the
 /// residual is above it and at least 3 cameras (and more than `min_cameras`) remain, the
 /// camera whose removal leaves the smallest residual is dropped and the point re-solved; a
-/// point still above the limit is missing.
+/// point still above the limit is missing. triangulate_tracks runs this on SIMD lanes (4 or
+/// 8 points at a time, see triangulation_kernel()) with exactly the operations of
+/// triangulate_point, so a point gets the same bits from either, on any thread split.
 
 #include <cstdint>
 #include <limits>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Core>
@@ -218,5 +221,14 @@ struct TrackView {
 KINELAB_SDK_EXPORT void triangulate_tracks(std::span<const TriangulationCamera> cameras,
                                            std::span<const TrackView> tracks, std::span<const double> weights,
                                            const TriangulationOptions& options, unsigned threads, Points3D& out);
+
+/// The instruction set of the SIMD kernel that triangulate_tracks uses for its common case
+/// (11-parameter cameras that all hold the output's landmarks in order): "avx512" (8 points
+/// at a time), "avx2" or "baseline" (SSE2; 4 points). The widest the CPU supports, or a
+/// narrower one named by the environment variable KINELAB_TRIANGULATION_KERNEL (auto,
+/// avx512, avx2, baseline), for comparing them. Every kernel gives the same bits for a point
+/// as triangulate_point. Throws DataError when that variable names no kernel (as does
+/// triangulate_tracks).
+KINELAB_SDK_EXPORT std::string_view triangulation_kernel();
 
 }  // namespace kinelab::dlt
