@@ -4,9 +4,12 @@
 
 #include <atomic>
 #include <fstream>
+#include <optional>
+#include <ostream>
 
 #include <kinelab/error.hpp>
 
+#include "kinelab/host/hashing_file_buf.hpp"
 #include "kinelab/host/sha256.hpp"
 
 namespace kinelab::host {
@@ -69,18 +72,29 @@ std::filesystem::path OutputFolder::target_for(const std::string& relative_name)
 std::filesystem::path OutputFolder::write(const std::string& relative_name, const std::string& stage,
                                           const std::string& description,
                                           const std::function<void(std::ostream&)>& writer) {
-  return write_file(relative_name, stage, description, [&](const std::filesystem::path& temp) {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out) throw Error("cannot create " + temp.string());
+  // The bytes are hashed as they are written (HashingFileBuf), not read back afterwards.
+  std::optional<std::string> sha256;
+  const auto target = write_temp_then_commit(relative_name, [&](const std::filesystem::path& temp) {
+    HashingFileBuf file(temp);
+    if (!file.is_open()) throw Error("cannot create " + temp.string());
+    std::ostream out(&file);
     writer(out);
     out.flush();
-    if (!out) throw Error("writing " + temp.string() + " failed (disk full?)");
+    if (!out || !file.close()) throw Error("writing " + temp.string() + " failed (disk full?)");
+    sha256 = file.sha256();
   });
+  return record(target, stage, description, sha256 ? *sha256 : sha256_file(target));
 }
 
 std::filesystem::path OutputFolder::write_file(const std::string& relative_name, const std::string& stage,
                                                const std::string& description,
                                                const std::function<void(const std::filesystem::path&)>& writer) {
+  const auto target = write_temp_then_commit(relative_name, writer);
+  return record(target, stage, description, sha256_file(target));
+}
+
+std::filesystem::path OutputFolder::write_temp_then_commit(
+    const std::string& relative_name, const std::function<void(const std::filesystem::path&)>& writer) {
   const auto target = target_for(relative_name);
   std::error_code ec;
   std::filesystem::create_directories(target.parent_path(), ec);
@@ -93,8 +107,14 @@ std::filesystem::path OutputFolder::write_file(const std::string& relative_name,
   }
   if (!std::filesystem::is_regular_file(temp)) throw Error("the writer of " + relative_name + " wrote no file");
   commit(temp, target);
+  return target;
+}
+
+std::filesystem::path OutputFolder::record(const std::filesystem::path& target, const std::string& stage,
+                                           const std::string& description, std::string sha256) {
+  std::error_code ec;
   ArtifactRecord rec{std::filesystem::relative(target, dir_), stage, description,
-                     std::filesystem::file_size(target, ec), sha256_file(target)};
+                     std::filesystem::file_size(target, ec), std::move(sha256)};
   std::lock_guard lock(mutex_);
   // Writing the same name twice replaces the earlier record.
   for (auto& a : artifacts_)

@@ -27,6 +27,9 @@ constexpr std::uint32_t kK[64] = {
 inline std::uint32_t rotr(std::uint32_t x, int n) { return (x >> n) | (x << (32 - n)); }
 
 #ifdef KINELAB_SHA_X86
+/// How far ahead of the block being hashed compress_shani fetches (a few hundred ns of rounds).
+constexpr std::size_t kPrefetchBytes = 2048;
+
 // FIPS 180-4 compression with the SHA extensions (SHA256RNDS2 does two rounds, MSG1/MSG2
 // the message schedule); the state is kept as ABEF/CDGH as the instructions want it.
 __attribute__((target("sha,sse4.1,ssse3"))) void compress_shani(std::uint32_t h[8], const std::uint8_t* p,
@@ -39,6 +42,9 @@ __attribute__((target("sha,sse4.1,ssse3"))) void compress_shani(std::uint32_t h[
   __m128i state0 = _mm_alignr_epi8(tmp, state1, 8);  // ABEF
   state1 = _mm_blend_epi16(state1, tmp, 0xF0);       // CDGH
   for (; count > 0; --count, p += 64) {
+    // The rounds are one long dependency chain that fills the reorder window, so the
+    // loads of later blocks would start late on data not in cache: fetch ahead.
+    _mm_prefetch(reinterpret_cast<const char*>(p) + kPrefetchBytes, _MM_HINT_T0);
     const __m128i abef = state0, cdgh = state1;
     __m128i m[4];
 #pragma GCC unroll 16

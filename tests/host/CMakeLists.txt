@@ -54,7 +54,8 @@ function(host_test name)
 endfunction()
 
 host_test(host_units_test SOURCES sha256_test.cpp yaml_value_test.cpp suggest_test.cpp json_writer_test.cpp
-                                  param_checker_test.cpp output_folder_test.cpp declaration_test.cpp
+                                  param_checker_test.cpp output_folder_test.cpp hashing_file_buf_test.cpp
+                                  declaration_test.cpp
                                   registry_test.cpp
           LIBRARIES kinelab_host)
 host_test(host_plugins_test SOURCES plugin_discovery_test.cpp broken_plugin_test.cpp)

@@ -4,6 +4,9 @@
 #include <cstring>
 #include <random>
 #include <string>
+#include <thread>
+
+#include <sys/stat.h>
 
 #include <gtest/gtest.h>
 
@@ -207,6 +210,44 @@ TEST(CsvTable, ReadsFilesAndReportsMissingOnes) {
     FAIL() << "no error for a missing file";
   } catch (const kinelab::DataError& e) {
     EXPECT_NE(std::string(e.what()).find("nope.csv: cannot open the file"), std::string::npos) << e.what();
+  }
+}
+
+// read_csv maps a regular file into memory and reads anything else (a pipe, an empty
+// file, a directory) through read_text_file: the same table, or the same messages, either way.
+TEST(CsvTable, ReadsMappedFilesPipesAndEmptyFilesAlike) {
+  kinelab::test::TempDir dir;
+  std::string text = "frame,u,v\n";
+  for (int f = 0; f < 20000; ++f) text += std::to_string(f) + "," + std::to_string(f * 0.25) + ",-1.5\n";
+  kinelab::test::write_file(dir / "big.csv", text);
+  kinelab::io::CsvReadOptions two_threads;
+  two_threads.threads = 2;
+  const auto mapped = kinelab::io::read_csv(dir / "big.csv", two_threads);
+  const auto parsed = kinelab::io::parse_csv(text, "big.csv");
+  ASSERT_EQ(mapped.rows, 20000u);
+  EXPECT_TRUE(mapped.values == parsed.values);
+  EXPECT_EQ(mapped.line_numbers, parsed.line_numbers);
+
+  const auto fifo = dir / "pipe.csv";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  std::thread writer([&] { kinelab::test::write_file(fifo, text); });
+  const auto piped = kinelab::io::read_csv(fifo);
+  writer.join();
+  EXPECT_TRUE(piped.values == parsed.values);
+
+  kinelab::test::write_file(dir / "empty.csv", "");
+  try {
+    kinelab::io::read_csv(dir / "empty.csv");
+    FAIL() << "no error for an empty file";
+  } catch (const kinelab::DataError& e) {
+    EXPECT_STREQ(e.what(), ((dir / "empty.csv").string() + ": the file is empty; expected a header row").c_str());
+  }
+  std::filesystem::create_directory(dir / "folder.csv");
+  try {
+    kinelab::io::read_csv(dir / "folder.csv");
+    FAIL() << "no error for a directory";
+  } catch (const kinelab::DataError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind((dir / "folder.csv").string() + ": read error (", 0), 0u) << e.what();
   }
 }
 

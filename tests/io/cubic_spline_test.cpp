@@ -83,6 +83,63 @@ TEST(NaturalCubicSpline, EvaluateSortedMatchesPointwise) {
   for (std::size_t i = 0; i < x.size(); ++i) EXPECT_EQ(out[i], s(x[i])) << x[i];
 }
 
+// The fit leaves out work that cannot change a bit (a factorisation row whose inputs repeat
+// the previous row's is copied, a multiplication by a knot spacing of 1 is skipped, the
+// power form of an interval is formed only when it is evaluated). Reference: the same
+// Thomas algorithm and power form written out plainly, every operation done every time;
+// the two must agree exactly on frame-like knots (runs of spacing 1 broken by gaps and by
+// irregular spacing), so the comparison is bit for bit.
+TEST(NaturalCubicSpline, ShortcutsDoNotChangeABit) {
+  std::vector<double> t, y;
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> noise(-0.5, 0.5);
+  for (int f = 0; f < 3000; ++f) {
+    if ((f % 397 > 390) || (f > 1200 && f < 1210 && f % 3 != 0)) continue;  // gaps of 1..6 frames
+    const double knot = f < 2500 ? f : 2500 + (f - 2500) * 1.37 + 0.01 * (f % 5);  // then irregular
+    t.push_back(knot);
+    y.push_back(500.0 + 120.0 * std::sin(0.013 * f) + noise(rng));
+  }
+  const std::size_t n = t.size();
+  // Plain Thomas algorithm, as documented in cubic_spline.hpp.
+  std::vector<double> sup(n, 0.0), inv_den(n, 0.0), m(n, 0.0), inv_h(n - 1);
+  for (std::size_t i = 0; i + 1 < n; ++i) inv_h[i] = 1.0 / (t[i + 1] - t[i]);
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    const double h_prev = t[i] - t[i - 1], h = t[i + 1] - t[i], sub = i == 1 ? 0.0 : h_prev;
+    inv_den[i] = 1.0 / (2.0 * (h_prev + h) - sub * sup[i - 1]);
+    sup[i] = i + 2 == n ? 0.0 : h * inv_den[i];
+  }
+  double slope_prev = (y[1] - y[0]) * inv_h[0];
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    const double slope = (y[i + 1] - y[i]) * inv_h[i], sub = i == 1 ? 0.0 : t[i] - t[i - 1];
+    m[i] = (6.0 * (slope - slope_prev) - sub * m[i - 1]) * inv_den[i];
+    slope_prev = slope;
+  }
+  for (std::size_t i = n - 2; i >= 1; --i) m[i] -= sup[i] * m[i + 1];
+  NaturalCubicSpline s(t, y), v;
+  v.fit_on_knots_of(s, y);
+  ASSERT_EQ(s.second_derivatives().size(), n);
+  for (std::size_t i = 0; i < n; ++i) {
+    ASSERT_EQ(s.second_derivatives()[i], m[i]) << i;
+    ASSERT_EQ(v.second_derivatives()[i], m[i]) << i;
+  }
+  // Values at points inside every interval, sorted and one by one, against the power form.
+  std::vector<double> x, out(2 * (n - 1));
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    x.push_back(t[i] + 0.3 * (t[i + 1] - t[i]));
+    x.push_back(t[i] + 0.8 * (t[i + 1] - t[i]));
+  }
+  s.evaluate_sorted(x, out);
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    const std::size_t i = k / 2;
+    const double h = t[i + 1] - t[i], d = x[k] - t[i];
+    const double b = (y[i + 1] - y[i]) * inv_h[i] - h * (2.0 * m[i] + m[i + 1]) / 6.0, c = 0.5 * m[i],
+                 e = (m[i + 1] - m[i]) * inv_h[i] / 6.0;
+    const double want = y[i] + d * (b + d * (c + d * e));
+    ASSERT_EQ(out[k], want) << x[k];
+    ASSERT_EQ(s(x[k]), want) << x[k];
+  }
+}
+
 TEST(NaturalCubicSpline, RefusesBadKnots) {
   const std::vector<double> one{1.0}, t{0, 1, 1}, y{0, 1, 2}, y2{0, 1};
   EXPECT_THROW(NaturalCubicSpline(one, one), kinelab::Error);

@@ -49,6 +49,47 @@ TEST(InputPoints2d, ReadsLandmarksFramesAndMissingCells) {
   EXPECT_TRUE(warned);
 }
 
+// Without skipped frames the reader writes every cell itself (no filling pass first): the
+// missing ones must still come out NaN in both coordinates, and the log counts the rest.
+TEST(InputPoints2d, EveryFramePresentStillMarksMissingCells) {
+  kinelab::test::TempDir dir;
+  kinelab::test::write_file(dir / "dense.csv",
+                            "frame,a_x,a_y,b_x,b_y\n"
+                            "0,1,2,,\n"
+                            "1,NaN,4,5,6\n"
+                            "2,7,8,9,10\n");
+  TestContext ctx(dir.path());
+  const auto p = read({{"file", (dir / "dense.csv").string()}, {"camera", "c"}, {"fps", 50}}, ctx);
+  ASSERT_EQ(p->frames(), 3);
+  EXPECT_TRUE(p->has(0, 0));
+  EXPECT_TRUE(std::isnan(p->u(0, 1)) && std::isnan(p->v(0, 1)));  // empty cells
+  EXPECT_TRUE(std::isnan(p->u(1, 0)) && std::isnan(p->v(1, 0)));  // only y: not digitized
+  EXPECT_EQ(p->u(1, 1), 5.0);
+  EXPECT_EQ(p->v(2, 1), 10.0);
+  bool counted = false;
+  for (const auto& line : ctx.lines())
+    counted = counted || line.find("camera 'c': 2 landmarks, 3 frames from 0, 4 digitized points") != std::string::npos;
+  EXPECT_TRUE(counted);
+}
+
+// A long file is copied by two threads in row ranges: the warning still names the first
+// half-missing point in the file and counts them all.
+TEST(InputPoints2d, LongFilesReportTheFirstHalfMissingPoint) {
+  kinelab::test::TempDir dir;
+  std::string text = "frame,a_x,a_y\n";
+  for (int f = 0; f < 20000; ++f)
+    text += std::to_string(f) + (f == 15000 || f == 19000 ? ",1," : ",1,2") + "\n";  // only x in two rows
+  kinelab::test::write_file(dir / "long.csv", text);
+  TestContext ctx(dir.path(), 2);
+  const auto p = read({{"file", (dir / "long.csv").string()}, {"camera", "c"}, {"fps", 50}}, ctx);
+  EXPECT_FALSE(p->has(15000, 0));
+  EXPECT_TRUE(p->has(14999, 0));
+  bool warned = false;
+  for (const auto& line : ctx.lines())
+    warned = warned || line.find("warn: " + (dir / "long.csv").string() + ":15002: 2 point(s) have only one of x, y") == 0;
+  EXPECT_TRUE(warned);
+}
+
 TEST(InputPoints2d, BottomLeftOriginFlipsAboutTheMiddleRow) {
   // Height 480: rows 0..479. The bottom row (v_file 0) is row 479 from the top, the top
   // row (v_file 479) is row 0, and the middle 239.5 stays in place: v = 479 - v_file.

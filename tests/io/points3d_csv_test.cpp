@@ -5,11 +5,13 @@
 #include <limits>
 #include <random>
 #include <sstream>
+#include <streambuf>
 
 #include <gtest/gtest.h>
 
 #include <kinelab/error.hpp>
 #include <kinelab/io/csv_table.hpp>
+#include <kinelab/io/csv_writer.hpp>
 #include <kinelab/io/points3d_csv.hpp>
 #include <kinelab/io/series_csv.hpp>
 
@@ -95,6 +97,91 @@ TEST(Points3dCsv, ThreadsDoNotChangeTheOutput) {
   EXPECT_EQ(one.str(), three.str());
   EXPECT_EQ(r_one.str(), r_three.str());
   EXPECT_EQ(kinelab::io::parse_csv(one.str(), "p.csv").rows, 10000u);
+}
+
+// The rows are formatted in chunks by several threads and written in order; 30000 rows of 3
+// landmarks are 8 chunks. Reference: the same rows built cell by cell with append_number /
+// append_fixed, one string, no chunks (the documented layout).
+std::string reference_points_csv(const Points3D& p, int decimals) {
+  std::string text = "frame,time_s,head_X,head_Y,head_Z,right_knee_X,right_knee_Y,right_knee_Z,left_toe_X,"
+                     "left_toe_Y,left_toe_Z\n";
+  for (Eigen::Index f = 0; f < p.frames(); ++f) {
+    kinelab::io::append_number(text, static_cast<std::int64_t>(p.first_frame + f));
+    text += ',';
+    kinelab::io::append_number(text, p.time_s(f));
+    for (Eigen::Index c = 0; c < p.xyz_m.cols(); ++c) {
+      text += ',';
+      if (decimals >= 0) kinelab::io::append_fixed(text, p.xyz_m(f, c), decimals);
+      else kinelab::io::append_number(text, p.xyz_m(f, c));
+    }
+    text += '\n';
+  }
+  return text;
+}
+
+std::string reference_residuals_csv(const Points3D& p, int decimals) {
+  std::string text = "frame,time_s,head_residual_px,head_cameras,right_knee_residual_px,right_knee_cameras,"
+                     "left_toe_residual_px,left_toe_cameras\n";
+  for (Eigen::Index f = 0; f < p.frames(); ++f) {
+    kinelab::io::append_number(text, static_cast<std::int64_t>(p.first_frame + f));
+    text += ',';
+    kinelab::io::append_number(text, p.time_s(f));
+    for (Eigen::Index l = 0; l < p.landmark_count(); ++l) {
+      text += ',';
+      if (decimals >= 0) kinelab::io::append_fixed(text, p.residual_px(f, l), decimals);
+      else kinelab::io::append_number(text, p.residual_px(f, l));
+      text += ',';
+      kinelab::io::append_number(text, static_cast<std::int64_t>(p.cameras_used(f, l)));
+    }
+    text += '\n';
+  }
+  return text;
+}
+
+TEST(Points3dCsv, ChunksAreWrittenInOrderWithAnyNumberOfThreads) {
+  const Points3D p = random_points(150.0, -2.14, -321, 30000, 5);
+  for (int decimals : {-1, 9}) {
+    const std::string points = reference_points_csv(p, decimals);
+    const std::string residuals = reference_residuals_csv(p, decimals < 0 ? -1 : 7);
+    for (unsigned threads : {1u, 2u, 3u, 8u}) {
+      std::ostringstream out, res;
+      kinelab::io::write_points3d_csv(out, p, threads, decimals);
+      kinelab::io::write_residuals_csv(res, p, threads, decimals < 0 ? -1 : 7);
+      EXPECT_TRUE(out.str() == points) << threads << " threads, decimals " << decimals;
+      EXPECT_TRUE(res.str() == residuals) << threads << " threads, decimals " << decimals;
+    }
+  }
+}
+
+/// A stream buffer that accepts `capacity` bytes, then fails (a full disk).
+class FullDiskBuf final : public std::streambuf {
+ public:
+  explicit FullDiskBuf(std::size_t capacity) : left_(capacity) {}
+
+ protected:
+  std::streamsize xsputn(const char*, std::streamsize n) override {
+    const auto take = std::min<std::size_t>(left_, static_cast<std::size_t>(n));
+    left_ -= take;
+    return static_cast<std::streamsize>(take);
+  }
+  int_type overflow(int_type c) override { return left_-- > 0 ? traits_type::not_eof(c) : traits_type::eof(); }
+
+ private:
+  std::size_t left_;
+};
+
+TEST(Points3dCsv, AFailingStreamThrowsWithAnyNumberOfThreads) {
+  const Points3D p = random_points(100.0, 0.0, 0, 30000, 6);
+  for (unsigned threads : {1u, 2u, 4u}) {
+    FullDiskBuf buf(100000);  // fails in the first chunks, while other threads are formatting
+    std::ostream out(&buf);
+    try {
+      kinelab::io::write_points3d_csv(out, p, threads, 6);
+      ADD_FAILURE() << "no error with " << threads << " threads";
+    } catch (const kinelab::Error& e) {
+      EXPECT_STREQ(e.what(), "CSV output failed (disk full or the file could not be written)");
+    }
+  }
 }
 
 TEST(Points3dCsv, WritesTheDocumentedLayout) {

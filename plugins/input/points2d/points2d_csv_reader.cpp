@@ -1,7 +1,12 @@
 #include "points2d_csv_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
+#include <system_error>
+#include <thread>
+#include <vector>
 
 #include <kinelab/error.hpp>
 #include <kinelab/io/frame_rows.hpp>
@@ -56,29 +61,60 @@ kinelab::Points2D read_points2d(const kinelab::io::CsvTable& table, const ReadOp
   points.first_frame = frames.first_frame;
   points.t0_s = static_cast<double>(frames.first_frame) / options.fps;
   if (options.image_height_px > 0) points.image_height_px = options.image_height_px;
-  points.resize_missing(static_cast<Eigen::Index>(frames.frames));
-
   const Eigen::Index landmarks = points.landmark_count();
+  // Every cell of a frame that has a row is written below; only frames the file skips need
+  // the missing value beforehand (most files skip none: no filling pass then).
+  if (static_cast<std::size_t>(frames.frames) == table.rows)
+    points.uv_px.resize(static_cast<Eigen::Index>(frames.frames), 2 * landmarks);
+  else
+    points.resize_missing(static_cast<Eigen::Index>(frames.frames));
+
   const bool flip = options.origin == Origin::bottom_left;
   // Bottom-left files: the pixel row counted from the bottom (0-based centres) is
   // image_height − 1 − row counted from the top, see points2d_plugin.cpp.
   const double flip_base = static_cast<double>(options.image_height_px) - 1.0;
-  for (std::size_t r = 0; r < table.rows; ++r) {
-    const double* in = table.row_data(r) + 1;
-    double* out = points.uv_px.row(static_cast<Eigen::Index>(frames.row_of[r])).data();
-    for (Eigen::Index l = 0; l < landmarks; ++l) {
-      const double u = in[2 * l];
-      const double v = in[2 * l + 1];
-      if (std::isnan(u) || std::isnan(v)) {
-        if (std::isnan(u) != std::isnan(v)) {
-          if (report.half_missing == 0) report.first_half_missing_row = r;
-          ++report.half_missing;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  auto copy_rows = [&](std::size_t r0, std::size_t r1, ReadReport& part) {
+    for (std::size_t r = r0; r < r1; ++r) {
+      const double* in = table.row_data(r) + 1;
+      double* out = points.uv_px.row(static_cast<Eigen::Index>(frames.row_of[r])).data();
+      for (Eigen::Index l = 0; l < landmarks; ++l) {
+        const double u = in[2 * l];
+        const double v = in[2 * l + 1];
+        if (std::isnan(u) || std::isnan(v)) {
+          if (std::isnan(u) != std::isnan(v)) {
+            if (part.half_missing == 0) part.first_half_missing_row = r;
+            ++part.half_missing;
+          }
+          out[2 * l] = out[2 * l + 1] = nan;  // missing (NaN in both)
+          continue;
         }
-        continue;  // stays missing (NaN in both)
+        out[2 * l] = u;
+        out[2 * l + 1] = flip ? flip_base - v : v;
+        ++part.digitized;
       }
-      out[2 * l] = u;
-      out[2 * l + 1] = flip ? flip_base - v : v;
     }
+  };
+  // Row ranges side by side (the copy is mostly first touches of the new matrix's pages);
+  // the parts' reports are joined in row order.
+  constexpr std::size_t kMinRowsPerThread = 8192;
+  const std::size_t parts = std::clamp<std::size_t>(table.rows / kMinRowsPerThread, 1, std::max(1u, options.threads));
+  std::vector<ReadReport> reports(parts);
+  std::vector<std::thread> pool;
+  for (std::size_t k = 1; k < parts; ++k) {
+    const std::size_t r0 = table.rows * k / parts, r1 = table.rows * (k + 1) / parts;
+    try {
+      pool.emplace_back(copy_rows, r0, r1, std::ref(reports[k]));
+    } catch (const std::system_error&) {  // no thread to be had: this one does the part
+      copy_rows(r0, r1, reports[k]);
+    }
+  }
+  copy_rows(0, table.rows / parts, reports[0]);
+  for (auto& t : pool) t.join();
+  for (const auto& part : reports) {
+    if (report.half_missing == 0 && part.half_missing > 0) report.first_half_missing_row = part.first_half_missing_row;
+    report.half_missing += part.half_missing;
+    report.digitized += part.digitized;
   }
   return points;
 }

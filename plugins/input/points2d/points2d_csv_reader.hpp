@@ -19,12 +19,14 @@ struct ReadOptions {
   double fps = 0.0;             ///< frame rate
   Origin origin = Origin::top_left;
   int image_height_px = 0;      ///< 0 when not given; required for bottom_left
+  unsigned threads = 1;         ///< threads to copy the rows with
 };
 
 /// What reading found besides the points.
 struct ReadReport {
   std::int64_t half_missing = 0;      ///< points with only one of u, v given (made missing)
   std::size_t first_half_missing_row = 0;  ///< data row of the first such point
+  std::int64_t digitized = 0;         ///< points with both u and v
 };
 
 /// Converts `table` (header `frame,<l>_x,<l>_y,...`) to Points2D. Bottom-left files are

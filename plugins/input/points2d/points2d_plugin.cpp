@@ -33,13 +33,13 @@ class Points2dStage final : public kinelab::Stage {
     csv.threads = ctx.threads();
     const auto table = kinelab::io::read_csv(file_, csv);
     kinelab_points2d::ReadReport report;
-    auto points = std::make_shared<kinelab::Points2D>(kinelab_points2d::read_points2d(table, options_, report));
+    kinelab_points2d::ReadOptions options = options_;
+    options.threads = ctx.threads();
+    auto points = std::make_shared<kinelab::Points2D>(kinelab_points2d::read_points2d(table, options, report));
     if (report.half_missing > 0)
       ctx.log().warn(table.where(report.first_half_missing_row) + ": " + std::to_string(report.half_missing) +
                      " point(s) have only one of x, y; they are treated as not digitized");
-    std::int64_t digitized = 0;
-    for (Eigen::Index f = 0; f < points->frames(); ++f)
-      for (Eigen::Index l = 0; l < points->landmark_count(); ++l) digitized += points->has(f, l) ? 1 : 0;
+    const std::int64_t digitized = report.digitized;
     ctx.log().info("camera '" + points->camera + "': " + std::to_string(points->landmark_count()) + " landmarks, " +
                    std::to_string(points->frames()) + " frames from " + std::to_string(points->first_frame) +
                    ", " + std::to_string(digitized) + " digitized points");

@@ -3,6 +3,7 @@
 // (the paper's rate unification).
 
 #include <cstdint>
+#include <vector>
 
 #include <kinelab/data/points2d.hpp>
 
@@ -40,5 +41,12 @@ TimeBase time_base_for(double t_begin_s, double t_end_s, double rate_hz);
 /// value exactly. Uses up to `threads` threads.
 kinelab::Points2D resample(const kinelab::Points2D& source, double sync_frame, const TimeBase& base,
                            std::int64_t max_gap, unsigned threads, ResampleReport& report);
+
+/// resample() of several cameras onto one base at once (one pool of threads for all their
+/// landmarks); `sync_frames` and the returned reports are per camera, in order.
+std::vector<kinelab::Points2D> resample_cameras(const std::vector<const kinelab::Points2D*>& sources,
+                                                const std::vector<double>& sync_frames, const TimeBase& base,
+                                                std::int64_t max_gap, unsigned threads,
+                                                std::vector<ResampleReport>& reports);
 
 }  // namespace kinelab_sync

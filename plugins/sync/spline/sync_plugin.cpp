@@ -91,16 +91,18 @@ class SyncStage final : public kinelab::Stage {
                      "from every camera");
     const auto base = kinelab_sync::time_base_for(t_begin, t_end, rate);
 
+    std::vector<const kinelab::Points2D*> sources;
+    for (const auto& c : cameras) sources.push_back(c.get());
+    std::vector<kinelab_sync::ResampleReport> reports;
+    auto resampled = kinelab_sync::resample_cameras(sources, sync, base, max_gap_, ctx.threads(), reports);
     kinelab::Outputs out;
     for (std::size_t i = 0; i < cameras.size(); ++i) {
-      kinelab_sync::ResampleReport report;
-      auto resampled = std::make_shared<kinelab::Points2D>(
-          kinelab_sync::resample(*cameras[i], sync[i], base, max_gap_, ctx.threads(), report));
+      const auto& report = reports[i];
       ctx.log().info("camera '" + cameras[i]->camera + "' (" + number_text(cameras[i]->fps) + " Hz, sync frame " +
                      number_text(sync[i]) + ") -> " + number_text(rate) + " Hz, samples " +
                      std::to_string(base.first_k) + ".." + std::to_string(base.last_k) + ": " +
                      std::to_string(report.interpolated) + " points, " + std::to_string(report.missing) + " missing");
-      out.add("points", std::move(resampled));
+      out.add("points", std::make_shared<kinelab::Points2D>(std::move(resampled[i])));
     }
     return out;
   }

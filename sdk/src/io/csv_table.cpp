@@ -13,6 +13,7 @@
 #include <memory>
 #include <thread>
 
+#include "file_view.hpp"
 #include "kinelab/error.hpp"
 
 namespace kinelab::io {
@@ -427,8 +428,8 @@ std::string read_text_file(const std::filesystem::path& file) {
 }
 
 CsvTable read_csv(const std::filesystem::path& file, const CsvReadOptions& options) {
-  const std::string text = read_text_file(file);
-  return parse_csv(text, file.string(), options);
+  const detail::FileView view(file);
+  return parse_csv(view.text(), file.string(), options);
 }
 
 }  // namespace kinelab::io

@@ -3,15 +3,17 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <ostream>
 #include <set>
-#include <thread>
 #include <vector>
 
 #include "kinelab/error.hpp"
 #include "kinelab/io/csv_writer.hpp"
 #include "kinelab/io/frame_rows.hpp"
+#include "number_text.hpp"
+#include "ordered_row_writer.hpp"
 
 namespace kinelab::io {
 namespace {
@@ -72,36 +74,13 @@ std::string header_line(const std::vector<std::string>& names) {
   return line;
 }
 
-/// Writes `header`, then rows [0, rows) formatted by `format(text, begin, end)`, in chunks
-/// of 2048 rows; with threads > 1 that many chunks are formatted at once, then written in
-/// order (so memory stays at a few chunks of text, whatever the file size).
-template <class FormatRows>
-void write_rows(std::ostream& out, const std::string& header, Eigen::Index rows, unsigned threads,
-                const FormatRows& format) {
-  constexpr Eigen::Index kChunk = 2048;
-  const unsigned workers = std::max(1u, std::min<unsigned>(threads, static_cast<unsigned>(rows / kChunk + 1)));
-  std::vector<std::string> text(workers);
-  out.write(header.data(), static_cast<std::streamsize>(header.size()));
-  for (Eigen::Index r0 = 0; r0 < rows; r0 += kChunk * workers) {
-    auto job = [&](unsigned w) {
-      text[w].clear();
-      const Eigen::Index b = r0 + kChunk * w, e = std::min(rows, b + kChunk);
-      if (b < e) format(text[w], b, e);
-    };
-    if (workers == 1) {
-      job(0);
-    } else {
-      std::vector<std::thread> pool;
-      for (unsigned w = 1; w < workers; ++w) pool.emplace_back(job, w);
-      job(0);
-      for (auto& t : pool) t.join();
-    }
-    for (const auto& t : text) out.write(t.data(), static_cast<std::streamsize>(t.size()));
-    if (!out) throw Error("CSV output failed (disk full or the file could not be written)");
-  }
-  out.flush();
-  if (!out) throw Error("CSV output failed (disk full or the file could not be written)");
+/// Writes `frame,time_s` of row `f` (at most kFrameAndTimeChars characters).
+char* put_frame_and_time(char* p, const Points3D& points, Eigen::Index f) {
+  p = detail::put_integer(p, points.first_frame + f);
+  *p++ = ',';
+  return detail::put_number(p, points.time_s(f));
 }
+constexpr std::size_t kFrameAndTimeChars = 2 * detail::kMaxNumberChars + 1;
 
 }  // namespace
 
@@ -116,26 +95,30 @@ void write_points3d_csv(std::ostream& out, const Points3D& points, unsigned thre
   if (points.xyz_m.cols() != cols)
     throw Error("write_points3d_csv: xyz_m has " + std::to_string(points.xyz_m.cols()) + " columns for " +
                 std::to_string(n) + " landmarks");
-  write_rows(out, header_line(header), points.frames(), threads, [&](std::string& text, Eigen::Index b, Eigen::Index e) {
+  if (decimals > 15) throw Error("write_points3d_csv: decimals must be 0..15");
+  const std::string head = header_line(header);
+  out.write(head.data(), static_cast<std::streamsize>(head.size()));
+  const std::size_t row_bound = kFrameAndTimeChars + static_cast<std::size_t>(cols) * (1 + detail::kMaxNumberChars) + 1;
+  detail::write_rows_in_order(out, points.frames(), row_bound, threads, [&](char* p, Eigen::Index b, Eigen::Index e) {
     for (Eigen::Index f = b; f < e; ++f) {
-      append_number(text, static_cast<std::int64_t>(points.first_frame + f));
-      text.push_back(',');
-      append_number(text, points.time_s(f));
+      p = put_frame_and_time(p, points, f);
       const double* row = points.xyz_m.data() + f * cols;
       for (Eigen::Index l = 0; l < n; ++l) {
+        const double* xyz = row + 3 * l;
         // A point is missing as a whole (NaN in any coordinate): three empty cells.
-        if (std::isnan(row[3 * l]) || std::isnan(row[3 * l + 1]) || std::isnan(row[3 * l + 2])) {
-          text.append(",,,");
+        if (std::isnan(xyz[0]) || std::isnan(xyz[1]) || std::isnan(xyz[2])) {
+          std::memcpy(p, ",,,", 3);
+          p += 3;
           continue;
         }
         for (int a = 0; a < 3; ++a) {
-          text.push_back(',');
-          if (decimals >= 0) append_fixed(text, row[3 * l + a], decimals);
-          else append_number(text, row[3 * l + a]);
+          *p++ = ',';
+          p = decimals >= 0 ? detail::put_fixed(p, xyz[a], decimals) : detail::put_shortest(p, xyz[a]);
         }
       }
-      text.push_back('\n');
+      *p++ = '\n';
     }
+    return p;
   });
 }
 
@@ -148,22 +131,25 @@ void write_residuals_csv(std::ostream& out, const Points3D& points, unsigned thr
   const Eigen::Index n = points.landmark_count();
   const bool have_residuals = points.residual_px.rows() == points.frames() && points.residual_px.cols() == n;
   const bool have_cameras = points.cameras_used.rows() == points.frames() && points.cameras_used.cols() == n;
-  write_rows(out, header_line(header), points.frames(), threads, [&](std::string& text, Eigen::Index b, Eigen::Index e) {
+  if (decimals > 15) throw Error("write_residuals_csv: decimals must be 0..15");
+  const std::string head = header_line(header);
+  out.write(head.data(), static_cast<std::streamsize>(head.size()));
+  const std::size_t row_bound = kFrameAndTimeChars + static_cast<std::size_t>(n) * (2 + 2 * detail::kMaxNumberChars) + 1;
+  detail::write_rows_in_order(out, points.frames(), row_bound, threads, [&](char* p, Eigen::Index b, Eigen::Index e) {
     for (Eigen::Index f = b; f < e; ++f) {
-      append_number(text, static_cast<std::int64_t>(points.first_frame + f));
-      text.push_back(',');
-      append_number(text, points.time_s(f));
+      p = put_frame_and_time(p, points, f);
       for (Eigen::Index l = 0; l < n; ++l) {
-        text.push_back(',');
+        *p++ = ',';
         if (have_residuals) {
-          if (decimals >= 0) append_fixed(text, points.residual_px(f, l), decimals);
-          else append_number(text, points.residual_px(f, l));
+          const double r = points.residual_px(f, l);
+          p = decimals >= 0 ? detail::put_fixed(p, r, decimals) : detail::put_number(p, r);
         }
-        text.push_back(',');
-        append_number(text, static_cast<std::int64_t>(have_cameras ? points.cameras_used(f, l) : 0));
+        *p++ = ',';
+        p = detail::put_integer(p, have_cameras ? points.cameras_used(f, l) : 0);
       }
-      text.push_back('\n');
+      *p++ = '\n';
     }
+    return p;
   });
 }
 

@@ -7,6 +7,28 @@
 #include "kinelab/error.hpp"
 
 namespace kinelab::math {
+namespace {
+
+/// Power form of interval i: S(x) = y + d (b + d (c + d e)), d = x − t (see the header).
+struct Piece {
+  double t, y, b, c, e;
+};
+
+Piece piece(const std::vector<double>& t, const std::vector<double>& y, const std::vector<double>& m,
+            const std::vector<double>& inv_h, std::size_t i) {
+  const double h = t[i + 1] - t[i];
+  return {t[i], y[i], (y[i + 1] - y[i]) * inv_h[i] - h * (2.0 * m[i] + m[i + 1]) / 6.0, 0.5 * m[i],
+          (m[i + 1] - m[i]) * inv_h[i] / 6.0};
+}
+
+/// S(x) on the piece, whose interval ends at knot (t_end, y_end).
+double value_at(const Piece& p, double t_end, double y_end, double x) {
+  if (x == t_end) return y_end;  // the last knot: exactly its value
+  const double d = x - p.t;
+  return p.y + d * (p.b + d * (p.c + d * p.e));
+}
+
+}  // namespace
 
 void NaturalCubicSpline::fit(std::span<const double> t, std::span<const double> y) {
   const std::size_t n = t.size();
@@ -42,17 +64,39 @@ void NaturalCubicSpline::factorise() {
   // Rows i = 1..n-2 of h_{i-1} M_{i-1} + 2(h_{i-1} + h_i) M_i + h_i M_{i+1} = r_i, with
   // M_0 = M_{n-1} = 0 dropping the first sub- and the last super-diagonal term. Forward
   // elimination depends on the knots only: c'_i = h_i / den_i, den_i = 2(h_{i-1} + h_i) - h_{i-1} c'_{i-1}.
+  // Knots are mostly evenly spaced (frames), and then c'_i reaches a fixed point within ~15
+  // rows: a row whose inputs (h_{i-1}, h_i, c'_{i-1}) equal the previous row's has its
+  // results too, so they are copied instead of divided again (the same bits, without the
+  // division's latency on the critical path).
   const std::size_t n = t_.size();
   inv_h_.resize(n - 1);
-  for (std::size_t i = 0; i + 1 < n; ++i) inv_h_[i] = 1.0 / (t_[i + 1] - t_[i]);
+  double last_h = 0.0, last_inv_h = 0.0;  // knots increase, so h > 0 never equals 0.0
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    const double h = t_[i + 1] - t_[i];
+    if (h != last_h) {
+      last_h = h;
+      last_inv_h = 1.0 / h;
+    }
+    inv_h_[i] = last_inv_h;
+  }
   sup_.assign(n, 0.0);
   inv_den_.assign(n, 0.0);
+  // The previous row's inputs and results; h > 0, so -1 matches no row.
+  double seen_h_prev = -1.0, seen_h = -1.0, seen_sub = -1.0, seen_sup_prev = -1.0, seen_inv = 0.0, seen_sup = 0.0;
   for (std::size_t i = 1; i + 1 < n; ++i) {
     const double h_prev = t_[i] - t_[i - 1], h = t_[i + 1] - t_[i];
     const double sub = (i == 1) ? 0.0 : h_prev;
-    const double inv = 1.0 / (2.0 * (h_prev + h) - sub * sup_[i - 1]);
-    inv_den_[i] = inv;
-    sup_[i] = (i + 2 == n) ? 0.0 : h * inv;
+    const double sup_prev = sup_[i - 1];
+    if (h_prev != seen_h_prev || h != seen_h || sub != seen_sub || sup_prev != seen_sup_prev) {
+      seen_h_prev = h_prev;
+      seen_h = h;
+      seen_sub = sub;
+      seen_sup_prev = sup_prev;
+      seen_inv = 1.0 / (2.0 * (h_prev + h) - sub * sup_prev);
+      seen_sup = h * seen_inv;
+    }
+    inv_den_[i] = seen_inv;
+    sup_[i] = (i + 2 == n) ? 0.0 : seen_sup;
   }
 }
 
@@ -62,24 +106,19 @@ void NaturalCubicSpline::solve() {
   if (n > 2) {  // n == 2: M_0 = M_1 = 0, the straight line
     // Forward: d'_i = (r_i - h_{i-1} d'_{i-1}) / den_i; back: M_i = d'_i - c'_i M_{i+1}.
     double slope_prev = (y_[1] - y_[0]) * inv_h_[0];
+    // The recurrence is the critical path; on evenly spaced knots sub is 1 and sub · M
+    // is M exactly, so the multiplication is left out there.
     for (std::size_t i = 1; i + 1 < n; ++i) {
       const double slope = (y_[i + 1] - y_[i]) * inv_h_[i];
       const double sub = (i == 1) ? 0.0 : t_[i] - t_[i - 1];
-      m_[i] = (6.0 * (slope - slope_prev) - sub * m_[i - 1]) * inv_den_[i];
+      const double carried = sub == 1.0 ? m_[i - 1] : sub * m_[i - 1];
+      m_[i] = (6.0 * (slope - slope_prev) - carried) * inv_den_[i];
       slope_prev = slope;
     }
     for (std::size_t i = n - 2; i >= 1; --i) {
       m_[i] -= sup_[i] * m_[i + 1];
       if (i == 1) break;
     }
-  }
-  // Power form of every interval.
-  coef_.resize(3 * (n - 1));
-  for (std::size_t i = 0; i + 1 < n; ++i) {
-    const double h = t_[i + 1] - t_[i];
-    coef_[3 * i] = (y_[i + 1] - y_[i]) * inv_h_[i] - h * (2.0 * m_[i] + m_[i + 1]) / 6.0;
-    coef_[3 * i + 1] = 0.5 * m_[i];
-    coef_[3 * i + 2] = (m_[i + 1] - m_[i]) * inv_h_[i] / 6.0;
   }
 }
 
@@ -90,24 +129,17 @@ std::size_t NaturalCubicSpline::interval(double x) const {
   return std::min(idx - 1, t_.size() - 2);
 }
 
-double NaturalCubicSpline::value_in(std::size_t i, double x) const {
-  if (x == t_[i + 1]) return y_[i + 1];  // the last knot: exactly its value
-  const double d = x - t_[i];
-  const double* c = coef_.data() + 3 * i;
-  return y_[i] + d * (c[0] + d * (c[1] + d * c[2]));
-}
-
 double NaturalCubicSpline::operator()(double x) const {
   if (t_.size() < 2) throw Error("NaturalCubicSpline: evaluated before fit");
-  return value_in(interval(x), x);
+  const std::size_t i = interval(x);
+  return value_at(piece(t_, y_, m_, inv_h_, i), t_[i + 1], y_[i + 1], x);
 }
 
 double NaturalCubicSpline::derivative(double x) const {
   if (t_.size() < 2) throw Error("NaturalCubicSpline: evaluated before fit");
-  const std::size_t i = interval(x);
-  const double d = x - t_[i];
-  const double* c = coef_.data() + 3 * i;
-  return c[0] + d * (2.0 * c[1] + 3.0 * d * c[2]);
+  const Piece p = piece(t_, y_, m_, inv_h_, interval(x));
+  const double d = x - p.t;
+  return p.b + d * (2.0 * p.c + 3.0 * d * p.e);
 }
 
 void NaturalCubicSpline::evaluate_sorted(std::span<const double> x, std::span<double> out) const {
@@ -118,9 +150,14 @@ void NaturalCubicSpline::evaluate_sorted(std::span<const double> x, std::span<do
   if (x.empty()) return;
   std::size_t i = interval(x[0]);
   const std::size_t last = t_.size() - 2;
+  Piece p = piece(t_, y_, m_, inv_h_, i);
   for (std::size_t k = 0; k < x.size(); ++k) {
-    while (i < last && x[k] >= t_[i + 1]) ++i;
-    out[k] = value_in(i, x[k]);
+    if (i < last && x[k] >= t_[i + 1]) {
+      do ++i;
+      while (i < last && x[k] >= t_[i + 1]);
+      p = piece(t_, y_, m_, inv_h_, i);  // only the pieces evaluated are ever formed
+    }
+    out[k] = value_at(p, t_[i + 1], y_[i + 1], x[k]);
   }
 }
 

@@ -43,6 +43,13 @@ class OutputFolder {
 
  private:
   std::filesystem::path target_for(const std::string& relative_name) const;
+  /// Lets `writer` fill a temporary file beside the target, then renames it into place
+  /// (removing it when `writer` throws); returns the target.
+  std::filesystem::path write_temp_then_commit(const std::string& relative_name,
+                                               const std::function<void(const std::filesystem::path&)>& writer);
+  /// Records the artifact `target` (its bytes and `sha256`); returns `target`.
+  std::filesystem::path record(const std::filesystem::path& target, const std::string& stage,
+                               const std::string& description, std::string sha256);
   std::filesystem::path dir_;
   std::vector<std::filesystem::path> inputs_;
   mutable std::mutex mutex_;

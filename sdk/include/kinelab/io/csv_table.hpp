@@ -25,6 +25,7 @@
 #include <string_view>
 #include <vector>
 
+#include "kinelab/io/uninitialized_allocator.hpp"
 #include "kinelab/sdk_export.hpp"
 
 namespace kinelab::io {
@@ -43,7 +44,9 @@ struct KINELAB_SDK_EXPORT CsvTable {
   std::vector<std::vector<std::string>> headers;  ///< header rows (the last one names the columns)
   std::size_t rows = 0;                           ///< number of data rows
   std::size_t columns = 0;                        ///< number of columns
-  std::vector<double> values;                     ///< rows × columns, row-major, NaN = missing
+  /// rows × columns, row-major, NaN = missing (the parser writes every value, so the
+  /// storage is not zeroed first).
+  std::vector<double, UninitializedAllocator<double>> values;
   std::vector<std::size_t> line_numbers;          ///< 1-based file line of each data row
   std::vector<std::size_t> text_columns;          ///< as in CsvReadOptions, sorted
   std::vector<std::string> text;                  ///< rows × text_columns.size(), row-major

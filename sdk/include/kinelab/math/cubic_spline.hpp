@@ -13,10 +13,12 @@
 /// with the natural end conditions M_0 = M_{n−1} = 0 (scipy's CubicSpline with
 /// bc_type='natural'). Two knots give the straight line through them. The system is
 /// strictly diagonally dominant, so the Thomas algorithm without pivoting is stable.
-/// After the fit each interval is stored in power form about its left knot (as scipy's
-/// PPoly), S(x) = y_i + b_i d + c_i d² + e_i d³ with d = x − t_i, c_i = M_i / 2,
+/// An interval is evaluated in power form about its left knot (as scipy's PPoly),
+/// S(x) = y_i + b_i d + c_i d² + e_i d³ with d = x − t_i, c_i = M_i / 2,
 /// e_i = (M_{i+1} − M_i) / (6 h_i), b_i = (y_{i+1} − y_i)/h_i − h_i (2 M_i + M_{i+1}) / 6,
-/// so an evaluation is three multiply-adds; at a knot the value is y_i exactly.
+/// so an evaluation is three multiply-adds; at a knot the value is y_i exactly. The
+/// coefficients of an interval are formed when it is evaluated (evaluate_sorted: once per
+/// interval it visits), so a fit costs O(knots) and evaluating a few points little more.
 ///
 /// Gaps: missing samples (NaN) split a signal into runs of valid samples. A gap of at most
 /// `max_gap` missing samples between two runs may be bridged by one spline through the
@@ -75,13 +77,11 @@ class KINELAB_SDK_EXPORT NaturalCubicSpline {
   void solve();
   /// Interval i with t_i <= x < t_{i+1}, clamped to [0, n−2].
   std::size_t interval(double x) const;
-  double value_in(std::size_t i, double x) const;
 
   std::vector<double> t_, y_, m_;
   std::vector<double> inv_h_;    // 1 / h_i per interval
   std::vector<double> sup_;      // Thomas algorithm's modified super-diagonal c'_i
   std::vector<double> inv_den_;  // Thomas algorithm's 1 / (modified diagonal) per row
-  std::vector<double> coef_;     // per interval i: b_i, c_i, e_i at 3i, 3i+1, 3i+2
 };
 
 /// Maximal runs of consecutive samples i in [0, n) for which `valid(i)` is true, in order.
