@@ -1,11 +1,11 @@
-// Triangulation of 2, 4 and 16 cameras × 1e6 point-frames (33 334 frames × 30 landmarks):
+// Triangulation of 2, 4, 8 and 16 cameras × 1e6 point-frames (33 334 frames × 30 landmarks):
 //  - kinelab: dlt::triangulate_tracks over the cameras' contiguous frame arrays, RMS
 //    reprojection residual and cameras used computed, on 1 and on all hardware threads (the
 //    dense SIMD kernel; which instruction set is printed, and KINELAB_TRIANGULATION_KERNEL
 //    picks a narrower one);
 //  - OpenCV: cv::triangulatePoints for 2 cameras (its only multi-point triangulation; input
 //    pre-packed into 2×N matrices outside the timing, no residuals, no dehomogenisation), and
-//    for 4 and 16 cameras, which OpenCV's core has no function for, the N-view DLT that
+//    for 4, 8 and 16 cameras, which OpenCV's core has no function for, the N-view DLT that
 //    cv::sfm::triangulatePoints uses: per point cv::SVD::solveZ of the 2C×4 system;
 //  - numpy: triangulate_numpy.py (vectorised normal equations, batched 3×3 solve, residuals)
 //    on the same data, written to a temporary file and timed by the script itself.
@@ -221,7 +221,7 @@ std::string run_numpy(int cams) {
 int main(int argc, char** argv) {
   const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
   auto name = [](int cams, const std::string& what) { return "cams:" + std::to_string(cams) + "/" + what; };
-  for (int cams : {2, 4, 16}) {
+  for (int cams : {2, 4, 8, 16}) {
     for (unsigned threads : {1u, hw})
       benchmark::RegisterBenchmark(name(cams, "kinelab/threads:" + std::to_string(threads)).c_str(), BM_Kinelab)
           ->Args({cams, static_cast<long>(threads)})
@@ -252,13 +252,13 @@ int main(int argc, char** argv) {
 
   std::printf(
       "\nTriangulation of %lld point-frames (kinelab kernel: %s); kinelab computes the RMS residual and cameras "
-      "used, OpenCV neither.\nwall = elapsed seconds, cpu = process CPU seconds (all threads). OpenCV for 4 and 16 "
+      "used, OpenCV neither.\nwall = elapsed seconds, cpu = process CPU seconds (all threads). OpenCV for 4, 8 and 16 "
       "cameras: per-point cv::SVD::solveZ (no N-view function in OpenCV core).\n",
       static_cast<long long>(kPoints), std::string(dlt::triangulation_kernel()).c_str());
   std::printf("%-5s %11s %11s %11s %11s %11s %11s | %11s %11s %11s %10s\n", "cams", "kl 1T wall", "kl 1T cpu",
               ("kl " + std::to_string(hw) + "T wall").c_str(), "cv wall", "cv cpu", "numpy wall", "xCV wall",
               "xCV 1T cpu", "xnumpy", "numpy diff");
-  for (int cams : {2, 4, 16}) {
+  for (int cams : {2, 4, 8, 16}) {
     const std::string k1 = name(cams, "kinelab/threads:1"), kn = name(cams, "kinelab/threads:" + std::to_string(hw));
     const std::string cv = cams == 2 ? name(2, "opencv/triangulatePoints") : name(cams, "opencv/SVD::solveZ");
     const std::string np_out = run_numpy(cams);
