@@ -106,7 +106,11 @@ TEST_P(DenseKernel, GivesEveryPointTheBitsOfTriangulatePoint) {
   Points3D one, two;
   for (Points3D* p : {&one, &two}) {
     for (Eigen::Index l = 0; l < landmarks; ++l) p->landmarks.push_back("p" + std::to_string(l));
-    p->resize_missing(frames);
+    p->resize_for_overwrite(frames);
+    // Garbage in every cell: triangulate_tracks must set each one (missing points included).
+    p->xyz_m.setConstant(12345.0);
+    p->residual_px.setConstant(-1.0);
+    p->cameras_used.setConstant(77);
   }
   dlt::triangulate_tracks(tc, cap.views, weights, opt, 1, one);
   dlt::triangulate_tracks(tc, cap.views, weights, opt, 2, two);

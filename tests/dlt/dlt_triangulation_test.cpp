@@ -269,7 +269,11 @@ TEST(DltTriangulation, TracksEqualPointByPointWithAnyThreadCount) {
   Points3D one, two;
   for (Points3D* p : {&one, &two}) {
     p->landmarks = {"a", "b", "c", "d", "e"};
-    p->resize_missing(frames);
+    p->resize_for_overwrite(frames);
+    // Garbage in every cell: triangulate_tracks must set each one (missing points included).
+    p->xyz_m.setConstant(12345.0);
+    p->residual_px.setConstant(-1.0);
+    p->cameras_used.setConstant(77);
   }
   const dlt::TriangulationOptions options = triangulation_options(2, 0.6);
   dlt::triangulate_tracks(tc, views, {}, options, 1, one);

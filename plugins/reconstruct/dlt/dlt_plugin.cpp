@@ -70,7 +70,7 @@ class ReconstructDltStage final : public kinelab::Stage {
     out->fps = views.front()->fps;
     out->t0_s = views.front()->t0_s;
     out->first_frame = views.front()->first_frame;
-    out->resize_missing(views.front()->frames());
+    out->resize_for_overwrite(views.front()->frames());  // triangulate_tracks sets every cell
     dlt::triangulate_tracks(cameras, tracks, weights, options_, ctx.threads(), *out);
     log_summary(*out, ctx);
     kinelab::Outputs outputs;

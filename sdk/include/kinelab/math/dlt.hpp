@@ -214,7 +214,7 @@ struct TrackView {
 };
 
 /// Triangulates every landmark of every frame. `out` must be sized already
-/// (out.resize_missing(frames) with out.landmarks set, u_column.size() == landmarks for every
+/// (out.resize_for_overwrite(frames) or resize_missing(frames) with out.landmarks set, u_column.size() == landmarks for every
 /// view); its xyz_m, residual_px and cameras_used are overwritten. `weights` is empty or one
 /// per camera. Frames are split across `threads` std::threads (at least 1); no allocation per
 /// point.
