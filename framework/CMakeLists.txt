@@ -4,7 +4,7 @@ list(REMOVE_ITEM KINELAB_HOST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/main.cpp)
 add_library(kinelab_host STATIC ${KINELAB_HOST_SOURCES})
 target_include_directories(kinelab_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(kinelab_host
-  PUBLIC kinelab::sdk yaml-cpp spdlog::spdlog
+  PUBLIC kinelab::sdk kinelab_sha256 yaml-cpp spdlog::spdlog
   PRIVATE kinelab_warnings)
 target_compile_definitions(kinelab_host PRIVATE KINELAB_VERSION="${PROJECT_VERSION}")
 set_target_properties(kinelab_host PROPERTIES POSITION_INDEPENDENT_CODE ON)

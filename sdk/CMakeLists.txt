@@ -53,3 +53,9 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/kinelabConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/kinelabConfigVersion.cmake
               cmake/kinelabPlugin.cmake
         DESTINATION ${KINELAB_CMAKE_DIR})
+
+# ---- the kinelab-manifest tool (lazy loading): built here, installed with the SDK and
+# exported as kinelab::manifest, so kinelab_add_plugin() can run it in this tree and from the
+# installed package alike ----
+add_subdirectory(tools)
+install(TARGETS kinelab_manifest EXPORT kinelabTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -2,6 +2,7 @@
 
 #include <iostream>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -49,7 +50,9 @@ Commands:
 Plugins are found in the bundle next to the program (<bin>/../lib/kinelab/plugins),
 in the folders of KINELAB_PLUGIN_PATH (colon-separated), in a config's
 plugin_paths: (relative to the config file) and in --plugin-path folders.
-Nothing is loaded from the current folder implicitly.
+Nothing is loaded from the current folder implicitly. A plugin is listed from the
+manifest beside its library and its library is loaded only when a config uses it;
+KINELAB_LOAD_ALL=1 loads every library found (and checks every manifest).
 
 Exit status: 0 success, 1 a stage failed, 2 usage or config error.
 Documentation: docs/ (config schema, plugin reference, writing a plugin).
@@ -95,7 +98,10 @@ constexpr const char* kPluginsHelp = R"(Usage: kinelab plugins [options]
 
 Lists every plugin found (name, version, kind, summary, library) and every
 library that was found but refused, with the reason (wrong ABI, missing
-factory, throwing constructor, duplicate name, ...).
+factory, throwing constructor, duplicate name, ...). Plugins are read from
+their manifests without loading their libraries; a library whose manifest is
+missing, unreadable or stale is loaded instead and gets a "manifest:" line.
+With KINELAB_LOAD_ALL=1 every library is loaded and checked against its manifest.
 
 Options:
   --json                    machine-readable output
@@ -205,6 +211,15 @@ void warn_refused(const PluginRegistry& registry) {
   for (const auto& r : registry.refused()) std::cerr << "warning: " << r.text() << "\n";
 }
 
+// A manifest found to differ from its library when the config loaded it: validation used
+// the library's declaration, the user should rebuild.
+void warn_lying_manifests(const ValidatedPipeline& pipeline) {
+  std::set<const LoadedPlugin*> seen;
+  for (const auto& st : pipeline.stages)
+    if (st.plugin && st.plugin->loaded() && !st.plugin->manifest_note.empty() && seen.insert(st.plugin).second)
+      std::cerr << "warning: " << st.plugin->file.string() << ": " << st.plugin->manifest_note << "\n";
+}
+
 std::string require_config(const Args& a) {
   if (a.positional.empty()) throw UsageError("'" + a.command + "' needs a CONFIG file");
   if (a.positional.size() > 1) throw UsageError("'" + a.command + "' takes one CONFIG, got '" + a.positional[1] + "' too");
@@ -220,7 +235,9 @@ std::optional<ValidatedPipeline> load_and_validate(const Args& a, PluginRegistry
     PipelineConfig cfg = load_pipeline_config(file, overrides);
     scan_all(registry, a, cfg.plugin_paths);
     warn_refused(registry);
-    return validate_pipeline(std::move(cfg), registry);
+    auto pipeline = validate_pipeline(std::move(cfg), registry);
+    warn_lying_manifests(pipeline);
+    return pipeline;
   } catch (const ConfigError& e) {
     print_diagnostics(e);
     return std::nullopt;
@@ -296,9 +313,11 @@ int cmd_plugins(const Args& a) {
     std::cout << plugins_json(registry);
     return kExitOk;
   }
-  for (const auto* p : registry.plugins())
+  for (const auto* p : registry.plugins()) {
     std::cout << p->info().name << " " << p->info().version << "  [" << to_string(p->info().kind) << "]  "
               << p->info().summary << "\n    " << p->file.string() << "\n";
+    if (!p->manifest_note.empty()) std::cout << "    manifest: " << p->manifest_note << "\n";
+  }
   if (registry.plugins().empty()) std::cout << "no plugins found\n";
   if (!registry.refused().empty()) {
     std::cout << "\nrefused:\n";
@@ -324,7 +343,7 @@ int cmd_describe(const Args& a) {
   }
   if (a.positional.size() != 1) throw UsageError("'describe' needs one PLUGIN name (or --all)");
   const auto& name = a.positional[0];
-  const LoadedPlugin* p = registry.find(name);
+  const LoadedPlugin* p = registry.declared(name);  // a declaration needs no code
   if (!p) {
     if (auto c = registry.conflict(name)) {
       std::cerr << "kinelab: error: plugin '" << name << "' is provided by two libraries, " << c->first.string()

@@ -73,6 +73,10 @@ class Validator {
       if (auto c = registry_.conflict(st.use)) {
         sink_.error(st.use_where, "plugin '" + st.use + "' is provided by two libraries, " + c->first.string() +
                                       " and " + c->second.string() + "; both are refused, remove one");
+      } else if (const RefusedLibrary* r = registry_.refusal_for(st.use)) {
+        // Not unknown: its library is there but was refused; say which and why.
+        sink_.error(st.use_where, "plugin '" + st.use + "' cannot be used: its library " + r->file.string() +
+                                      " was refused: " + r->reason);
       } else {
         std::string msg = "unknown plugin '" + st.use + "'" + did_you_mean(st.use, registry_.names());
         if (!registry_.refused().empty())

@@ -64,6 +64,11 @@ void write_plugin_json(JsonWriter& j, const LoadedPlugin& plugin) {
   j.value(to_string(plugin.origin));
   j.key("abi");
   j.value(describe_abi(plugin.abi));
+  j.key("loaded");
+  j.value(plugin.loaded());
+  j.key("manifest");
+  if (plugin.manifest_note.empty()) j.value("ok");
+  else j.value(plugin.manifest_note);
   j.key("needs_model");
   j.value(info.needs_model);
   j.key("inputs");
@@ -108,6 +113,7 @@ std::string describe_text(const LoadedPlugin& plugin) {
   std::ostringstream s;
   s << info.name << " " << info.version << " (" << to_string(info.kind) << ")\n  " << info.summary << "\n";
   s << "  library: " << plugin.file.string() << " [" << to_string(plugin.origin) << "]\n";
+  if (!plugin.manifest_note.empty()) s << "  manifest: " << plugin.manifest_note << "\n";
   if (!info.doc.empty()) s << "\n" << info.doc << "\n";
   auto ports = [&](const char* title, const std::vector<PortSpec>& list) {
     s << "\n" << title << ":\n";

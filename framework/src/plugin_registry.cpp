@@ -7,6 +7,7 @@
 #include <cstring>
 #include <regex>
 #include <set>
+#include <string_view>
 
 #include <boost/dll/shared_library.hpp>
 #include <boost/dll/runtime_symbol_info.hpp>
@@ -21,7 +22,91 @@ bool is_plugin_file(const std::filesystem::path& p) {
   return name.rfind("kinelab-", 0) == 0 && p.extension() == ".so";
 }
 
+std::string join_problems(const std::vector<std::string>& problems) {
+  std::string all;
+  for (const auto& p : problems) all += (all.empty() ? "" : "; ") + p;
+  return all;
+}
+
+std::string difference_note(const std::string& what) {
+  return "manifest " + std::string("declares ") + what +
+         " differently from the library; the library's declaration is used (rebuild the plugin: "
+         "kinelab_add_plugin() writes its manifest)";
+}
+
+/// A library opened and checked, or why it is refused.
+struct Opened {
+  std::shared_ptr<const Plugin> plugin;
+  std::shared_ptr<boost::dll::shared_library> library;
+  AbiRecord abi{};
+  std::string refusal;  ///< empty when loaded
+};
+
+Opened refused(std::string why) {
+  Opened o;
+  o.refusal = std::move(why);
+  return o;
+}
+
+// Loads `file` and checks it in the order that runs no plugin code before its ABI record
+// is accepted: the record, the factory, the plugin, its declaration.
+Opened open_library(const std::filesystem::path& file) {
+  auto lib = std::make_shared<boost::dll::shared_library>();
+  boost::dll::fs::error_code ec;
+  lib->load(file, ec, boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local);
+  if (ec) {
+    // Boost.DLL's error code does not carry dlerror()'s text (the undefined symbol, the
+    // missing dependency); ask the loader once more for it.
+    std::string why = ec.message();
+    ::dlerror();
+    if (void* h = ::dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL)) ::dlclose(h);
+    else if (const char* e = ::dlerror()) why = e;
+    return refused("cannot load the library: " + why);
+  }
+  // 1. The ABI record, before anything in the library is called.
+  if (!lib->has("kinelab_abi"))
+    return refused("no kinelab_abi record (not built with KINELAB_PLUGIN from the kinelab SDK)");
+  const auto& raw = lib->get<const AbiRecord>("kinelab_abi");
+  // Only the first two fields are guaranteed in every record version.
+  if (raw.magic != kAbiMagic) return refused("its kinelab_abi record has a wrong magic number (not a kinelab plugin)");
+  AbiRecord record{};
+  std::memcpy(&record, &raw, std::min<std::size_t>(sizeof record, raw.record_size));
+  if (auto why = abi_mismatch(record, current_abi_record())) return refused(*why);
+  // 2. The factory.
+  if (!lib->has("kinelab_create_plugin"))
+    return refused("no kinelab_create_plugin factory (use KINELAB_PLUGIN(YourPlugin) in one source file)");
+  std::unique_ptr<Plugin> raw_plugin;
+  try {
+    auto& factory = lib->get_alias<PluginFactory>("kinelab_create_plugin");
+    raw_plugin = factory();
+  } catch (const std::exception& e) {
+    return refused(std::string("its plugin constructor threw: ") + e.what());
+  } catch (...) {
+    return refused("its plugin constructor threw a non-standard exception");
+  }
+  if (!raw_plugin) return refused("its factory returned no plugin");
+  // The deleter holds the library: the plugin can never outlive its code.
+  std::shared_ptr<const Plugin> plugin(raw_plugin.release(), [lib](const Plugin* p) { delete p; });
+  std::vector<std::string> problems;
+  try {
+    problems = check_declaration(plugin->info());
+  } catch (const std::exception& e) {
+    problems.push_back(std::string("info() threw: ") + e.what());
+  }
+  if (!problems.empty()) return refused("invalid plugin declaration: " + join_problems(problems));
+  Opened o;
+  o.plugin = std::move(plugin);
+  o.library = std::move(lib);
+  o.abi = record;
+  return o;
+}
+
 }  // namespace
+
+PluginRegistry::LoadPolicy PluginRegistry::policy_from_environment() {
+  const char* v = std::getenv("KINELAB_LOAD_ALL");
+  return v && std::string_view(v) == "1" ? LoadPolicy::all : LoadPolicy::lazy;
+}
 
 const char* to_string(SearchOrigin origin) {
   switch (origin) {
@@ -34,7 +119,7 @@ const char* to_string(SearchOrigin origin) {
   return "invalid";
 }
 
-PluginRegistry::PluginRegistry() = default;
+PluginRegistry::PluginRegistry(LoadPolicy policy) : policy_(policy) {}
 
 PluginRegistry::~PluginRegistry() {
   // Plugins first, then libraries: a plugin's destructor lives in its library.
@@ -67,106 +152,128 @@ void PluginRegistry::scan(const SearchPath& path) {
   if (!std::filesystem::is_directory(path.dir, ec)) {
     if (path.origin == SearchOrigin::config || path.origin == SearchOrigin::command_line ||
         path.origin == SearchOrigin::environment)
-      refused_.push_back({path.dir, std::string("plugin folder from ") + to_string(path.origin) + " does not exist"});
+      refuse(path.dir, std::string("plugin folder from ") + to_string(path.origin) + " does not exist");
     return;
   }
   std::vector<std::filesystem::path> files;
   for (const auto& entry : std::filesystem::directory_iterator(path.dir, ec))
     if (entry.is_regular_file() && is_plugin_file(entry.path())) files.push_back(entry.path());
   std::sort(files.begin(), files.end());
-  for (const auto& f : files) load(f, path.origin);
+  for (const auto& f : files) add_library(f, path.origin);
 }
 
-void PluginRegistry::load(const std::filesystem::path& file_in, SearchOrigin origin) {
+void PluginRegistry::add_library(const std::filesystem::path& file_in, SearchOrigin origin) {
   std::error_code fec;
   const auto file = std::filesystem::weakly_canonical(file_in, fec);
   // The same folder listed twice (bundle and KINELAB_PLUGIN_PATH) is not a duplicate.
   if (std::find(loaded_files_.begin(), loaded_files_.end(), file) != loaded_files_.end()) return;
   loaded_files_.push_back(file);
 
-  auto lib = std::make_shared<boost::dll::shared_library>();
-  boost::dll::fs::error_code ec;
-  lib->load(file, ec, boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local);
-  if (ec) {
-    // Boost.DLL's error code does not carry dlerror()'s text (the undefined symbol, the
-    // missing dependency); ask the loader once more for it.
-    std::string why = ec.message();
-    ::dlerror();
-    if (void* h = ::dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL)) ::dlclose(h);
-    else if (const char* e = ::dlerror()) why = e;
-    refused_.push_back({file, "cannot load the library: " + why});
+  auto check = check_manifest(file);
+  const std::string fix = "; the library was loaded to read its declaration (rebuild the plugin: "
+                          "kinelab_add_plugin() writes its manifest)";
+  if (check.state != ManifestState::ok) return add_loaded(file, origin, check.why + fix);
+  PluginManifest& m = *check.manifest;
+  // The tool found no record or could not read the declaration: loading the library gives
+  // the exact refusal (it runs no plugin code before the ABI check).
+  if (!m.abi || !m.declaration) return add_loaded(file, origin, "");
+  if (m.abi->magic != kAbiMagic) return refuse(file, "its kinelab_abi record has a wrong magic number (not a kinelab plugin)");
+  if (auto why = abi_mismatch(*m.abi, current_abi_record())) return refuse(file, *why, m.declaration->name);
+  if (auto problems = check_declaration(*m.declaration); !problems.empty())
+    return refuse(file, "invalid plugin declaration: " + join_problems(problems), m.declaration->name);
+  if (policy_ == LoadPolicy::all) {
+    add_loaded(file, origin, "");
+    // Loaded anyway: compare what the manifest said with what the library declares.
+    for (auto& [name, p] : plugins_)
+      if (p.file == file) {
+        if (auto d = declaration_difference(*m.declaration, p.info())) p.manifest_note = difference_note(*d);
+        if (name != m.declaration->name && p.manifest_note.empty()) p.manifest_note = difference_note("name");
+      }
     return;
   }
-  // 1. The ABI record, before anything in the library is called.
-  if (!lib->has("kinelab_abi")) {
-    refused_.push_back({file, "no kinelab_abi record (not built with KINELAB_PLUGIN from the kinelab SDK)"});
-    return;
-  }
-  const auto& raw = lib->get<const AbiRecord>("kinelab_abi");
-  // Only the first two fields are guaranteed in every record version.
-  if (raw.magic != kAbiMagic) {
-    refused_.push_back({file, "its kinelab_abi record has a wrong magic number (not a kinelab plugin)"});
-    return;
-  }
-  AbiRecord record{};
-  std::memcpy(&record, &raw, std::min<std::size_t>(sizeof record, raw.record_size));
-  if (auto why = abi_mismatch(record, current_abi_record())) {
-    refused_.push_back({file, *why});
-    return;
-  }
-  // 2. The factory.
-  if (!lib->has("kinelab_create_plugin")) {
-    refused_.push_back({file, "no kinelab_create_plugin factory (use KINELAB_PLUGIN(YourPlugin) in one source file)"});
-    return;
-  }
-  std::unique_ptr<Plugin> raw_plugin;
-  try {
-    auto& factory = lib->get_alias<PluginFactory>("kinelab_create_plugin");
-    raw_plugin = factory();
-  } catch (const std::exception& e) {
-    refused_.push_back({file, std::string("its plugin constructor threw: ") + e.what()});
-    return;
-  } catch (...) {
-    refused_.push_back({file, "its plugin constructor threw a non-standard exception"});
-    return;
-  }
-  if (!raw_plugin) {
-    refused_.push_back({file, "its factory returned no plugin"});
-    return;
-  }
-  // The deleter holds the library: the plugin can never outlive its code.
-  std::shared_ptr<const Plugin> plugin(raw_plugin.release(), [lib](const Plugin* p) { delete p; });
-  std::vector<std::string> problems;
-  try {
-    problems = check_declaration(plugin->info());
-  } catch (const std::exception& e) {
-    problems.push_back(std::string("info() threw: ") + e.what());
-  }
-  if (!problems.empty()) {
-    std::string all;
-    for (const auto& p : problems) all += (all.empty() ? "" : "; ") + p;
-    refused_.push_back({file, "invalid plugin declaration: " + all});
-    return;
-  }
-  const std::string name = plugin->info().name;
+  LoadedPlugin entry;
+  entry.file = file;
+  entry.origin = origin;
+  entry.abi = *m.abi;
+  entry.declared = std::move(*m.declaration);
+  add_plugin(std::move(entry));
+}
+
+void PluginRegistry::add_loaded(const std::filesystem::path& file, SearchOrigin origin, std::string manifest_note) {
+  Opened o = open_library(file);
+  if (!o.refusal.empty()) return refuse(file, o.refusal);
+  LoadedPlugin entry;
+  entry.plugin = std::move(o.plugin);
+  entry.library = std::move(o.library);
+  entry.file = file;
+  entry.origin = origin;
+  entry.abi = o.abi;
+  entry.manifest_note = std::move(manifest_note);
+  add_plugin(std::move(entry));
+}
+
+void PluginRegistry::add_plugin(LoadedPlugin entry) {
+  const std::string name = entry.info().name;
+  const auto& file = entry.file;
   if (auto c = conflicts_.find(name); c != conflicts_.end()) {
-    refused_.push_back({file, "plugin '" + name + "' is also provided by " + c->second.first.string() + " and " +
-                                  c->second.second.string()});
+    refuse(file, "plugin '" + name + "' is also provided by " + c->second.first.string() + " and " +
+                     c->second.second.string(), name);
     return;
   }
   if (auto existing = plugins_.find(name); existing != plugins_.end()) {
     conflicts_[name] = {existing->second.file, file};
-    refused_.push_back({file, "duplicate plugin name '" + name + "': also provided by " +
-                                  existing->second.file.string() + "; both are refused, remove one"});
+    refuse(file, "duplicate plugin name '" + name + "': also provided by " + existing->second.file.string() +
+                     "; both are refused, remove one", name);
     plugins_.erase(existing);
     return;
   }
-  plugins_.emplace(name, LoadedPlugin{std::move(plugin), lib, file, origin, record});
+  plugins_.emplace(name, std::move(entry));
+}
+
+void PluginRegistry::refuse(const std::filesystem::path& file, std::string reason, std::string plugin) const {
+  refused_.push_back({file, std::move(reason), std::move(plugin)});
 }
 
 const LoadedPlugin* PluginRegistry::find(const std::string& name) const {
   auto it = plugins_.find(name);
+  if (it == plugins_.end()) return nullptr;
+  LoadedPlugin& p = it->second;
+  if (p.loaded()) return &p;
+  // First use: load the library, with every check of a scan-time load.
+  Opened o = open_library(p.file);
+  if (!o.refusal.empty()) {
+    const auto file = p.file;
+    plugins_.erase(it);
+    refuse(file, o.refusal, name);
+    return nullptr;
+  }
+  if (auto d = declaration_difference(p.declared, o.plugin->info())) p.manifest_note = difference_note(*d);
+  p.plugin = std::move(o.plugin);
+  p.library = std::move(o.library);
+  p.abi = o.abi;
+  if (p.plugin->info().name != name) {
+    // The manifest named another plugin than the library holds: `name` does not exist.
+    refuse(p.file, "its manifest declares plugin '" + name + "' but the library holds '" + p.plugin->info().name +
+                       "' (rebuild the plugin: kinelab_add_plugin() writes its manifest)", name);
+    plugins_.erase(it);
+    return nullptr;
+  }
+  return &p;
+}
+
+const LoadedPlugin* PluginRegistry::declared(const std::string& name) const {
+  auto it = plugins_.find(name);
   return it == plugins_.end() ? nullptr : &it->second;
+}
+
+const RefusedLibrary* PluginRegistry::refusal_for(const std::string& name) const {
+  for (const auto& r : refused_)
+    if (r.plugin == name) return &r;
+  std::string stem = "kinelab-" + name;
+  std::replace(stem.begin(), stem.end(), '.', '_');
+  for (const auto& r : refused_)
+    if (r.plugin.empty() && r.file.stem() == stem) return &r;
+  return nullptr;
 }
 
 std::optional<std::pair<std::filesystem::path, std::filesystem::path>> PluginRegistry::conflict(

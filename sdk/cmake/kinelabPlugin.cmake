@@ -7,12 +7,28 @@
 #
 # OUTPUT_DIRECTORY defaults to KINELAB_PLUGIN_OUTPUT_DIR when that variable is set.
 # INSTALL_DESTINATION, when given (or KINELAB_PLUGIN_INSTALL_DIR is set), installs it.
+#
+# After every build, kinelab::manifest (the kinelab-manifest tool of this SDK) writes the
+# plugin's manifest kinelab-<target>.manifest.json beside the library: its declaration, ABI
+# record, size and SHA-256, which the host reads instead of loading the library. The
+# installed library is a different file (install rewrites its RPATH), so the install step
+# runs the tool again on the installed copy.
 function(kinelab_add_plugin target)
   cmake_parse_arguments(ARG "" "OUTPUT_DIRECTORY;INSTALL_DESTINATION" "SOURCES;LIBRARIES" ${ARGN})
   if(NOT ARG_SOURCES)
     message(FATAL_ERROR "kinelab_add_plugin(${target}): SOURCES is required")
   endif()
   add_library(${target} MODULE ${ARG_SOURCES})
+  if(NOT TARGET kinelab::manifest)
+    message(FATAL_ERROR "kinelab_add_plugin(${target}): kinelab::manifest (the SDK's kinelab-manifest tool) is missing")
+  endif()
+  add_custom_command(TARGET ${target} POST_BUILD
+    COMMAND kinelab::manifest $<TARGET_FILE:${target}>
+    COMMENT "Writing the plugin manifest of ${target}"
+    VERBATIM)
+  if(TARGET kinelab_manifest)  # in the SDK's own tree: the tool is built first
+    add_dependencies(${target} kinelab_manifest)
+  endif()
   target_link_libraries(${target} PRIVATE kinelab::sdk ${ARG_LIBRARIES})
   if(TARGET kinelab_warnings)
     target_link_libraries(${target} PRIVATE kinelab_warnings)
@@ -34,5 +50,11 @@ function(kinelab_add_plugin target)
     # lib/kinelab/plugins -> lib, where libkinelab_sdk lives.
     set_target_properties(${target} PROPERTIES INSTALL_RPATH "$ORIGIN/../..")
     install(TARGETS ${target} LIBRARY DESTINATION ${ARG_INSTALL_DESTINATION})
+    # The manifest of the installed bytes, beside the installed library.
+    set(_installed "\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${ARG_INSTALL_DESTINATION}/$<TARGET_FILE_NAME:${target}>")
+    if(IS_ABSOLUTE "${ARG_INSTALL_DESTINATION}")
+      set(_installed "\$ENV{DESTDIR}${ARG_INSTALL_DESTINATION}/$<TARGET_FILE_NAME:${target}>")
+    endif()
+    install(CODE "execute_process(COMMAND \"$<TARGET_FILE:kinelab::manifest>\" \"${_installed}\" COMMAND_ERROR_IS_FATAL ANY)")
   endif()
 endfunction()

@@ -1,39 +1,14 @@
 #pragma once
 /// \file
-/// SHA-256 (FIPS 180-4), for the config hash and artifact checksums in run.json.
+/// SHA-256 for the host: the implementation is shared with the SDK's kinelab-manifest tool
+/// (sdk/tools/common), which writes the library hashes the host checks.
 
-#include <cstdint>
-#include <filesystem>
-#include <string>
-#include <string_view>
+#include "kinelab_tools/sha256.hpp"
 
 namespace kinelab::host {
 
-/// Incremental SHA-256. Uses the x86 SHA extensions when the processor has them (about
-/// 2 GB/s instead of 0.2 GB/s; hashing every artifact must not cost more than writing it).
-class Sha256 {
- public:
-  /// `allow_hardware` false forces the portable code (tests compare both).
-  explicit Sha256(bool allow_hardware = true);
-  /// True when this processor has the SHA extensions kinelab uses.
-  static bool hardware_available();
-  void update(const void* data, std::size_t size);
-  void update(std::string_view s) { update(s.data(), s.size()); }
-  /// Lower-case hex digest; the object cannot be updated afterwards.
-  std::string hex();
-
- private:
-  void blocks(const std::uint8_t* p, std::size_t count);
-  bool hardware_;
-  std::uint32_t h_[8];
-  std::uint8_t buf_[64];
-  std::size_t buf_len_ = 0;
-  std::uint64_t total_ = 0;
-};
-
-/// Hex SHA-256 of a string.
-std::string sha256_hex(std::string_view data);
-/// Hex SHA-256 of a file's bytes; throws std::runtime_error when it cannot be read.
-std::string sha256_file(const std::filesystem::path& file);
+using tools::Sha256;
+using tools::sha256_file;
+using tools::sha256_hex;
 
 }  // namespace kinelab::host

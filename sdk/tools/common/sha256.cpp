@@ -1,4 +1,4 @@
-#include "kinelab/host/sha256.hpp"
+#include "kinelab_tools/sha256.hpp"
 
 #include <cstring>
 
@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <vector>
 
-namespace kinelab::host {
+namespace kinelab::tools {
 namespace {
 
 constexpr std::uint32_t kK[64] = {
@@ -181,4 +181,4 @@ std::string sha256_file(const std::filesystem::path& file) {
   return h.hex();
 }
 
-}  // namespace kinelab::host
+}  // namespace kinelab::tools
