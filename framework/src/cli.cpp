@@ -2,7 +2,6 @@
 
 #include <iostream>
 #include <optional>
-#include <set>
 #include <string>
 #include <vector>
 
@@ -213,11 +212,9 @@ void warn_refused(const PluginRegistry& registry) {
 
 // A manifest found to differ from its library when the config loaded it: validation used
 // the library's declaration, the user should rebuild.
-void warn_lying_manifests(const ValidatedPipeline& pipeline) {
-  std::set<const LoadedPlugin*> seen;
-  for (const auto& st : pipeline.stages)
-    if (st.plugin && st.plugin->loaded() && !st.plugin->manifest_note.empty() && seen.insert(st.plugin).second)
-      std::cerr << "warning: " << st.plugin->file.string() << ": " << st.plugin->manifest_note << "\n";
+void warn_lying_manifests(const PluginRegistry& registry) {
+  for (const auto* p : registry.plugins())
+    if (p->manifest_differs) std::cerr << "warning: " << p->file.string() << ": " << p->manifest_note << "\n";
 }
 
 std::string require_config(const Args& a) {
@@ -236,9 +233,10 @@ std::optional<ValidatedPipeline> load_and_validate(const Args& a, PluginRegistry
     scan_all(registry, a, cfg.plugin_paths);
     warn_refused(registry);
     auto pipeline = validate_pipeline(std::move(cfg), registry);
-    warn_lying_manifests(pipeline);
+    warn_lying_manifests(registry);
     return pipeline;
   } catch (const ConfigError& e) {
+    warn_lying_manifests(registry);
     print_diagnostics(e);
     return std::nullopt;
   }

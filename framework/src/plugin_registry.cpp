@@ -188,6 +188,7 @@ void PluginRegistry::add_library(const std::filesystem::path& file_in, SearchOri
       if (p.file == file) {
         if (auto d = declaration_difference(*m.declaration, p.info())) p.manifest_note = difference_note(*d);
         if (name != m.declaration->name && p.manifest_note.empty()) p.manifest_note = difference_note("name");
+        p.manifest_differs = !p.manifest_note.empty();
       }
     return;
   }
@@ -247,7 +248,10 @@ const LoadedPlugin* PluginRegistry::find(const std::string& name) const {
     refuse(file, o.refusal, name);
     return nullptr;
   }
-  if (auto d = declaration_difference(p.declared, o.plugin->info())) p.manifest_note = difference_note(*d);
+  if (auto d = declaration_difference(p.declared, o.plugin->info())) {
+    p.manifest_note = difference_note(*d);
+    p.manifest_differs = true;
+  }
   p.plugin = std::move(o.plugin);
   p.library = std::move(o.library);
   p.abi = o.abi;
@@ -269,10 +273,18 @@ const LoadedPlugin* PluginRegistry::declared(const std::string& name) const {
 const RefusedLibrary* PluginRegistry::refusal_for(const std::string& name) const {
   for (const auto& r : refused_)
     if (r.plugin == name) return &r;
-  std::string stem = "kinelab-" + name;
-  std::replace(stem.begin(), stem.end(), '.', '_');
-  for (const auto& r : refused_)
-    if (r.plugin.empty() && r.file.stem() == stem) return &r;
+  // kinelab_add_plugin(<target>) names the file kinelab-<target>.so, and targets are
+  // <family>_<name> (reconstruct_dlt) or end with it (host_fixture_wrong_abi).
+  std::string target = name;
+  std::replace(target.begin(), target.end(), '.', '_');
+  for (const auto& r : refused_) {
+    if (!r.plugin.empty()) continue;
+    const std::string stem = r.file.stem().string();
+    if (stem == "kinelab-" + target ||
+        (stem.size() > target.size() && stem.compare(stem.size() - target.size(), target.size(), target) == 0 &&
+         stem[stem.size() - target.size() - 1] == '_' && stem.rfind("kinelab-", 0) == 0))
+      return &r;
+  }
   return nullptr;
 }
 

@@ -5,12 +5,13 @@
 set(_fixtures ${CMAKE_CURRENT_BINARY_DIR}/fixtures)
 set(_fixture_targets "")
 
-# host_fixture(<name> <group> <source> [DEFINES <def>...])
+# host_fixture(<name> <group> <source> [DEFINES <def>...] [LIBRARIES <lib>...])
 function(host_fixture name group source)
-  cmake_parse_arguments(ARG "" "" "DEFINES" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "DEFINES;LIBRARIES" ${ARGN})
   kinelab_add_plugin(host_fixture_${name}
     SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/${source}
-    OUTPUT_DIRECTORY ${_fixtures}/${group})
+    OUTPUT_DIRECTORY ${_fixtures}/${group}
+    LIBRARIES ${ARG_LIBRARIES})
   target_include_directories(host_fixture_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fixtures)
   if(ARG_DEFINES)
     target_compile_definitions(host_fixture_${name} PRIVATE ${ARG_DEFINES})
@@ -31,6 +32,12 @@ host_fixture(renderer good good/renderer_plugin.cpp)
 host_fixture(exporter good good/exporter_plugin.cpp)
 host_fixture(fail good good/failing_plugin.cpp)
 host_fixture(picky good good/picky_plugin.cpp)
+# Stand-ins for renderers and the digitizer: libraries that link VTK and Qt. No command
+# may load them unless a config uses them (lazy_loading_test.cpp).
+find_package(VTK REQUIRED COMPONENTS CommonCore)
+find_package(Qt5 REQUIRED COMPONENTS Core Widgets)
+host_fixture(vtk_points good good/vtk_points_plugin.cpp LIBRARIES VTK::CommonCore)
+host_fixture(qt_text good good/qt_text_plugin.cpp LIBRARIES Qt5::Widgets Qt5::Core)
 
 # Broken plugins, one folder each (the duplicate pair shares one).
 host_fixture(wrong_abi wrong_abi broken/wrong_abi_plugin.cpp DEFINES FIXTURE_WRONG_SDK_MAJOR)
@@ -58,7 +65,10 @@ host_test(host_units_test SOURCES sha256_test.cpp yaml_value_test.cpp suggest_te
                                   declaration_test.cpp
                                   registry_test.cpp
           LIBRARIES kinelab_host)
-host_test(host_plugins_test SOURCES plugin_discovery_test.cpp broken_plugin_test.cpp)
+host_test(host_plugins_test SOURCES plugin_discovery_test.cpp broken_plugin_test.cpp plugin_manifest_test.cpp
+                                    lazy_loading_test.cpp)
+# The lazy-loading test also scans the stock bundle (built with the whole tree).
+target_compile_definitions(host_plugins_test PRIVATE KINELAB_BUNDLE_DIR="${KINELAB_PLUGIN_OUTPUT_DIR}")
 host_test(host_config_errors_test SOURCES config_error_check.cpp config_schema_errors_test.cpp
                                           config_stage_errors_test.cpp config_graph_errors_test.cpp
                                           cli_usage_errors_test.cpp)

@@ -101,7 +101,7 @@ TEST_P(HostBrokenPlugin, ValidateAndRunWarnAndStillRunTheGoodPlugins) {
 INSTANTIATE_TEST_SUITE_P(HostFixtures, HostBrokenPlugin, ::testing::ValuesIn(broken_fixtures()),
                          [](const ::testing::TestParamInfo<Broken>& info) { return info.param.group; });
 
-TEST(HostBrokenPluginUse, UsingARefusedPluginIsAConfigErrorThatPointsAtTheRefusals) {
+TEST(HostBrokenPluginUse, UsingARefusedPluginIsAConfigErrorThatNamesItsLibraryAndReason) {
   TempDir dir;
   write_file(dir / "p.yaml", "kinelab: 1\nname: x\nstages:\n  - id: m\n    use: fixture.throwing_ctor\n");
   for (const std::string cmd : {"validate", "run"}) {
@@ -109,11 +109,13 @@ TEST(HostBrokenPluginUse, UsingARefusedPluginIsAConfigErrorThatPointsAtTheRefusa
     const auto r = th::kinelab_in(dir.path(), {cmd, "p.yaml", "--plugin-path", th::fixture_dir("throwing_ctor").string()},
                                   th::plugin_env({}));
     EXPECT_EQ(r.exit_code, 2) << r.err;
-    // The isolated CLI has no stock bundle: the one refusal is the fixture's.
+    // Its manifest has no declaration (the constructor threw when it was written): the
+    // library is known by its file name, kinelab-host_fixture_throwing_ctor.so.
+    const Broken b = find_broken("throwing_ctor");
     EXPECT_EQ(th::error_lines(r.err),
               std::vector<std::string>{th::canonical_text(dir / "p.yaml") +
-                                       ":5:10: error: unknown plugin 'fixture.throwing_ctor'; 1 plugin library was refused "
-                                       "(see 'kinelab plugins'); 'kinelab plugins' lists the available plugins"})
+                                       ":5:10: error: plugin 'fixture.throwing_ctor' cannot be used: its library " +
+                                       th::fixture_library(b.group, b.library).string() + " was refused: " + b.reason})
         << r.err;
     EXPECT_TRUE(th::has_line(r.err, "warning: " + refusal_line(find_broken("throwing_ctor")))) << r.err;
   }

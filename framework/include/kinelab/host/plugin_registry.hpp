@@ -43,6 +43,9 @@ struct LoadedPlugin {
   /// One line when the manifest could not stand in for the library (missing, unreadable,
   /// stale, or its declaration differs from the library's); empty otherwise.
   std::string manifest_note;
+  /// Loaded, and its declaration differs from what its manifest said (a stale manifest the
+  /// size and hash could not reveal); manifest_note says where.
+  bool manifest_differs = false;
   bool loaded() const { return plugin != nullptr; }
   /// The library's own declaration once loaded, the manifest's before.
   const PluginInfo& info() const { return plugin ? plugin->info() : declared; }
@@ -86,7 +89,7 @@ class PluginRegistry {
   /// The plugin called `name` as declared, without loading its library.
   const LoadedPlugin* declared(const std::string& name) const;
   /// The refusal of the library that provides `name` (known from its manifest, or from its
-  /// file name kinelab-<family>_<name>.so), or nullptr.
+  /// file name kinelab-<family>_<name>.so or kinelab-<prefix>_<family>_<name>.so), or nullptr.
   const RefusedLibrary* refusal_for(const std::string& name) const;
   /// When two libraries provide `name`: both files.
   std::optional<std::pair<std::filesystem::path, std::filesystem::path>> conflict(const std::string& name) const;
