@@ -5,14 +5,18 @@
 // stock bundle plus stand-ins for a VTK renderer and a Qt digitizer (the host test
 // fixtures fixture.vtk_points and fixture.qt_text, built into this benchmark's folder).
 //
-// Prints the wall-clock time per command and the ratio load-all / lazy.
+// Prints, per command, the wall-clock time and the CPU time of the child process (user +
+// system, from wait4: on a busy machine the wall clock also counts waiting for a core) and
+// the ratios load-all / lazy.
 #include <fcntl.h>
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
 #include <cstring>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -40,7 +44,8 @@ std::vector<std::string> child_env(const std::vector<std::string>& extra) {
 }
 
 /// Runs the CLI with `args` and `env`, output to /dev/null; throws unless it exits 0.
-void run_cli(const std::vector<std::string>& args, const std::vector<std::string>& env) {
+/// Returns the child's CPU time (user + system) in seconds.
+double run_cli(const std::vector<std::string>& args, const std::vector<std::string>& env) {
   std::vector<char*> argv{const_cast<char*>(KINELAB_CLI)};
   for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
@@ -56,10 +61,16 @@ void run_cli(const std::vector<std::string>& args, const std::vector<std::string
   posix_spawn_file_actions_destroy(&actions);
   if (rc != 0) throw std::runtime_error(std::string("cannot start " KINELAB_CLI ": ") + std::strerror(rc));
   int status = 0;
-  waitpid(pid, &status, 0);
+  rusage usage{};
+  wait4(pid, &status, 0, &usage);
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
     throw std::runtime_error(std::string(KINELAB_CLI " ") + args[0] + " failed");
+  auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_usec) * 1e-6; };
+  return seconds(usage.ru_utime) + seconds(usage.ru_stime);
 }
+
+/// Child CPU seconds per command of each benchmark's last run, by name.
+std::map<std::string, double> g_child_cpu_s;
 
 struct Case {
   const char* command;  ///< "plugins" or "validate"
@@ -86,7 +97,11 @@ std::string name_of(const Case& c) {
 void BM_Startup(benchmark::State& state, Case c) {
   const auto args = args_of(c);
   const auto env = env_of(c);
-  for (auto _ : state) run_cli(args, env);
+  double cpu_s = 0;
+  for (auto _ : state) cpu_s += run_cli(args, env);
+  const double per_command = cpu_s / static_cast<double>(state.iterations());
+  state.counters["child_cpu_ms"] = per_command * 1e3;
+  g_child_cpu_s[name_of(c)] = per_command;
 }
 
 }  // namespace
@@ -106,7 +121,8 @@ int main(int argc, char** argv) {
     benchmark::RunSpecifiedBenchmarks(&reporter);
     benchmark::Shutdown();
 
-    std::printf("\n%-50s %12s %12s %8s\n", "start-up (wall clock per command)", "lazy", "load all", "ratio");
+    std::printf("\n%-50s %12s %12s %8s   %12s %12s %8s\n", "start-up per command", "wall: lazy", "load all", "ratio",
+                "CPU: lazy", "load all", "ratio");
     for (const auto& c : cases) {
       if (c.load_all) continue;
       Case all = c;
@@ -114,7 +130,9 @@ int main(int argc, char** argv) {
       const double lazy_s = reporter.real_s(name_of(c)), all_s = reporter.real_s(name_of(all));
       const std::string what = std::string("kinelab ") + (std::string(c.command) == "plugins" ? "plugins" : "validate hurdling.yaml") +
                                (c.heavy ? ", bundle + VTK + Qt" : ", bundle");
-      std::printf("%-50s %9.1f ms %9.1f ms %7.2fx\n", what.c_str(), lazy_s * 1e3, all_s * 1e3, all_s / lazy_s);
+      const double lazy_cpu = g_child_cpu_s[name_of(c)], all_cpu = g_child_cpu_s[name_of(all)];
+      std::printf("%-50s %9.1f ms %9.1f ms %7.2fx   %9.1f ms %9.1f ms %7.2fx\n", what.c_str(), lazy_s * 1e3, all_s * 1e3,
+                  all_s / lazy_s, lazy_cpu * 1e3, all_cpu * 1e3, all_cpu / lazy_cpu);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
