@@ -20,13 +20,42 @@ TEST(HostRegistry, LoadsEveryGoodFixture) {
   const std::vector<std::string> expected{"fixture.calibration", "fixture.events",   "fixture.exporter",
                                           "fixture.fail",        "fixture.metric",   "fixture.passthrough",
                                           "fixture.picky",       "fixture.points2d", "fixture.points3d",
-                                          "fixture.reconstruct", "fixture.renderer", "fixture.sync"};
+                                          "fixture.qt_text",     "fixture.reconstruct", "fixture.renderer",
+                                          "fixture.sync",        "fixture.vtk_points"};
   EXPECT_EQ(registry.names(), expected);
   const auto* p = registry.find("fixture.points3d");
   ASSERT_NE(p, nullptr);
   EXPECT_EQ(p->file, th::fixture_library("good", "points3d"));
   EXPECT_EQ(p->origin, SearchOrigin::command_line);
   EXPECT_EQ(p->abi.sdk_major, kinelab::current_abi_record().sdk_major);
+}
+
+TEST(HostRegistry, AScanLoadsNoLibraryAndFindLoadsOnlyTheOneAskedFor) {
+  PluginRegistry registry(PluginRegistry::LoadPolicy::lazy);
+  registry.scan({th::fixture_dir("good"), SearchOrigin::command_line});
+  for (const auto* p : registry.plugins()) EXPECT_FALSE(p->loaded()) << p->info().name;
+  const auto* declared = registry.declared("fixture.metric");
+  ASSERT_NE(declared, nullptr);
+  EXPECT_EQ(declared->info().summary, "One coordinate of one landmark as a series (host test fixture)");
+  EXPECT_TRUE(declared->manifest_note.empty()) << declared->manifest_note;
+  const auto* found = registry.find("fixture.metric");
+  ASSERT_EQ(found, declared);
+  ASSERT_TRUE(found->loaded());
+  EXPECT_EQ(&found->info(), &found->plugin->info());  // the library's own declaration now
+  EXPECT_FALSE(found->manifest_differs);
+  for (const auto* p : registry.plugins()) {
+    if (p->info().name != "fixture.metric") EXPECT_FALSE(p->loaded()) << p->info().name;
+  }
+}
+
+TEST(HostRegistry, LoadAllLoadsEveryLibraryAtScanTime) {
+  PluginRegistry registry(PluginRegistry::LoadPolicy::all);
+  registry.scan({th::fixture_dir("good"), SearchOrigin::command_line});
+  ASSERT_FALSE(registry.plugins().empty());
+  for (const auto* p : registry.plugins()) {
+    EXPECT_TRUE(p->loaded()) << p->info().name;
+    EXPECT_TRUE(p->manifest_note.empty()) << p->manifest_note;
+  }
 }
 
 TEST(HostRegistry, PluginAndStageOutliveTheRegistry) {
