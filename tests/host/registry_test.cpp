@@ -44,7 +44,8 @@ TEST(HostRegistry, AScanLoadsNoLibraryAndFindLoadsOnlyTheOneAskedFor) {
   EXPECT_EQ(&found->info(), &found->plugin->info());  // the library's own declaration now
   EXPECT_FALSE(found->manifest_differs);
   for (const auto* p : registry.plugins()) {
-    if (p->info().name != "fixture.metric") EXPECT_FALSE(p->loaded()) << p->info().name;
+    if (p->info().name == "fixture.metric") continue;
+    EXPECT_FALSE(p->loaded()) << p->info().name;
   }
 }
 
