@@ -88,6 +88,13 @@ TEST(HostManifest, EveryBuiltPluginHasAFreshManifest) {
   const auto r = th::cli({"plugins", "--plugin-path", th::fixture_dir("good").string()}, th::plugin_env({}));
   ASSERT_EQ(r.exit_code, 0);
   EXPECT_EQ(r.out.find("manifest:"), std::string::npos) << r.out;
+  const auto flat = th::flatten_json_text(
+      th::cli({"plugins", "--json", "--plugin-path", th::fixture_dir("good").string()}, th::plugin_env({})).out);
+  for (int i = 0; i < std::stoi(flat.at("plugins.#")); ++i) {
+    const std::string p = "plugins." + std::to_string(i) + ".";
+    EXPECT_EQ(flat.at(p + "manifest"), "ok") << flat.at(p + "name");
+    EXPECT_EQ(flat.at(p + "loaded"), "false") << flat.at(p + "name");
+  }
 }
 
 TEST(HostManifest, AMissingManifestLoadsTheLibraryAndSaysSo) {
@@ -101,6 +108,13 @@ TEST(HostManifest, AMissingManifestLoadsTheLibraryAndSaysSo) {
             "    manifest: no manifest kinelab-host_fixture_metric.manifest.json; the library was loaded to read its "
             "declaration " + kFix)
       << r.out;
+  // --json says the same, and that the library is loaded.
+  const auto flat = th::flatten_json_text(
+      th::cli({"plugins", "--json", "--plugin-path", dir.path().string()}, th::plugin_env({})).out);
+  ASSERT_EQ(flat.at("plugins.#"), "1");
+  EXPECT_EQ(flat.at("plugins.0.loaded"), "true");
+  EXPECT_EQ(flat.at("plugins.0.manifest"), "no manifest kinelab-host_fixture_metric.manifest.json; the library was "
+                                           "loaded to read its declaration " + kFix);
   TempDir cfg;
   const auto v = th::cli({"validate", metric_config(cfg, dir.path(), ", with: {landmark: hip}").string()}, th::plugin_env({}));
   EXPECT_EQ(v.exit_code, 0) << v.err;
