@@ -192,6 +192,23 @@ TEST(HostManifest, AManifestThatLiesAboutTheDeclarationIsCaughtWhenTheLibraryLoa
       << v.err;
 }
 
+TEST(HostManifest, AManifestThatNamesAnotherPluginIsRefusedWhenTheLibraryLoads) {
+  TempDir dir;
+  const auto lib = copy_fixture(dir.path(), "good", "metric", true);
+  edit(manifest_of(lib), R"("name": "fixture.metric")", R"("name": "fixture.other")");
+  TempDir cfg;
+  write_file(cfg / "p.yaml", "kinelab: 1\nname: x\nstages:\n  - id: m\n    use: fixture.other\n");
+  const auto v = th::cli({"validate", (cfg / "p.yaml").string(), "--plugin-path", dir.path().string()}, th::plugin_env({}));
+  EXPECT_EQ(v.exit_code, 2) << v.err;
+  EXPECT_EQ(th::error_lines(v.err),
+            std::vector<std::string>{th::canonical_text(cfg / "p.yaml") +
+                                     ":5:10: error: plugin 'fixture.other' cannot be used: its library " +
+                                     th::canonical_text(lib) +
+                                     " was refused: its manifest declares plugin 'fixture.other' but the library holds "
+                                     "'fixture.metric' " + kFix})
+      << v.err;
+}
+
 TEST(HostManifest, AManifestWhoseLibraryFailsTheAbiCheckGivesTheRefusalAtTheUseLine) {
   TempDir dir;
   // A good plugin's manifest, tied to the wrong-ABI fixture's bytes: it claims a good record.
