@@ -80,7 +80,7 @@ TEST(HostLazyLoading, DescribeOfTheVtkFixtureOpensNoVtk) {
   EXPECT_TRUE(mentions(r.err, "kinelab-host_fixture_vtk_points").empty());
 }
 
-TEST(HostLazyLoading, ValidateOfAConfigWithoutThemOpensNoVtkOrQt) {
+TEST(HostLazyLoading, ValidateAndRunOfAConfigWithoutThemOpenNoVtkOrQt) {
   TempDir dir;
   const auto r = th::cli({"validate", config_using(dir, "").string()}, traced_env());
   ASSERT_EQ(r.exit_code, 0) << r.err.substr(0, 2000);
@@ -91,6 +91,10 @@ TEST(HostLazyLoading, ValidateOfAConfigWithoutThemOpensNoVtkOrQt) {
   EXPECT_TRUE(initialised(r.err, "kinelab-host_fixture_metric.so"));
   EXPECT_FALSE(initialised(r.err, "kinelab-host_fixture_renderer.so"));
   EXPECT_FALSE(initialised(r.err, "kinelab-reconstruct_dlt.so"));
+  // And running it.
+  const auto run = th::cli({"run", (dir / "p.yaml").string(), "--out", (dir / "out").string()}, traced_env());
+  ASSERT_EQ(run.exit_code, 0) << run.err.substr(0, 2000);
+  expect_no_vtk_or_qt(run);
 }
 
 TEST(HostLazyLoading, ValidateOfTheHurdlingConfigOpensNoVtkOrQt) {
