@@ -84,42 +84,17 @@ class Validator {
       return vs;
     }
     const PluginInfo& info = vs.plugin->info();
-    std::vector<std::string> declared;
-    for (const auto& p : info.params) declared.push_back(p.name);
-    std::map<std::string, Value> values;
-    if (st.with.is_map()) {
-      for (const auto& [name, v] : st.with.as_map()) {
-        auto spec = std::find_if(info.params.begin(), info.params.end(), [&](const ParamSpec& p) { return p.name == name; });
-        if (spec == info.params.end()) {
-          std::string known;
-          for (const auto& d : declared) known += (known.empty() ? "" : ", ") + d;
-          sink_.error(param_location(st, name), "unknown parameter '" + name + "' for plugin " + info.name +
-                                                    did_you_mean(name, declared) +
-                                                    (known.empty() ? "; it takes no parameters" : "; it takes: " + known));
-          continue;
-        }
-        if (v.is_null() && !spec->required_) continue;  // "param:" with no value = use the default (below)
-        if (auto why = check_param_value(*spec, v)) {
-          sink_.error(at_value(st, name, v), "parameter '" + name + "' of " + info.name + ": " + *why);
-          continue;
-        }
-        Value resolved = resolve_paths(*spec, v, out_.config.dir);
-        record_input_files(*spec, resolved);
-        values[name] = std::move(resolved);
-      }
+    CheckedParams checked = check_params(info.name, st.id, info.params, st.with, out_.config.dir, did_you_mean);
+    for (const auto& problem : checked.problems) {
+      if (problem.kind == ParamProblem::Kind::unknown) sink_.error(param_location(st, problem.param), problem.message);
+      else if (problem.kind == ParamProblem::Kind::bad_value)
+        sink_.error(at_value(st, problem.param, *st.with.find(problem.param)), problem.message);
+      else sink_.error(st.with_where, problem.message);
     }
-    for (const auto& spec : info.params) {
-      if (values.count(spec.name)) continue;
-      const Value* given = st.with.is_map() ? st.with.find(spec.name) : nullptr;
-      if (given && !given->is_null()) continue;  // already reported
-      if (spec.default_) {
-        values[spec.name] = resolve_paths(spec, *spec.default_, out_.config.dir);
-        record_input_files(spec, values[spec.name]);
-      } else if (spec.required_) {
-        sink_.error(st.with_where, "stage '" + st.id + "' (" + info.name + ") is missing required parameter '" +
-                                       spec.name + "' (" + describe_param(spec) + "): " + spec.doc);
-      }
-    }
+    for (const auto& name : checked.order)
+      for (const auto& spec : info.params)
+        if (spec.name == name) record_input_files(spec, checked.values[name]);
+    std::map<std::string, Value> values = std::move(checked.values);
     if (info.needs_model && !out_.config.model)
       sink_.error(st.use_where, "plugin " + info.name + " needs a body model: add 'model: models/<name>.yaml' to the config");
     vs.params = Params(std::move(values));

@@ -9,7 +9,7 @@ kinelab_add_test(euler_math_test SOURCES
 
 # The plugin tests load the built plugin libraries (as the host does).
 kinelab_add_test(euler_plugins_test SOURCES
-  plugin_harness.cpp
+  metric_fixture.cpp
   euler_plugin_test.cpp
   angle_plugins_test.cpp
   joint_angles_test.cpp)
@@ -17,7 +17,7 @@ add_dependencies(euler_plugins_test metric_euler metric_relative_angle metric_pr
                  metric_joint_angles)
 
 # Pipelines through the CLI (input.points3d and export.csv come from the input/export plugins).
-kinelab_add_test(euler_pipeline_test SOURCES plugin_harness.cpp euler_pipeline_test.cpp)
+kinelab_add_test(euler_pipeline_test SOURCES metric_fixture.cpp euler_pipeline_test.cpp)
 add_dependencies(euler_pipeline_test metric_euler metric_relative_angle metric_projected_angle metric_plane_angle
                  metric_joint_angles)
 foreach(_peer input_points3d export_csv)

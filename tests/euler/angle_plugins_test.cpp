@@ -4,10 +4,9 @@
 
 #include <gtest/gtest.h>
 
-#include "plugin_harness.hpp"
+#include "metric_fixture.hpp"
 
 using kinelab::Value;
-using kinelab::test::LoadedPlugin;
 using kinelab::test::pair;
 
 namespace {
@@ -51,30 +50,30 @@ void expect_throw_with(F&& f, const std::string& text) {
 }  // namespace
 
 TEST(RelativeAnglePlugin, PaperKneeAngleStraightIs180) {
-  LoadedPlugin plugin("metric_relative_angle");
+  const auto plugin = kinelab::test::stock_plugin("metric_relative_angle");
   const std::vector<double> knee{180.0, 160.0, 90.0, 45.0, 0.5};
-  const auto run = plugin.run({{"a", pair("knee", "hip")}, {"b", pair("knee", "ankle")}, {"name", "knee"}}, leg(knee));
+  const auto run = plugin.run({{"a", pair("knee", "hip")}, {"b", pair("knee", "ankle")}, {"name", "knee"}}, {{"points", leg(knee)}});
   const auto angle = run.column("knee");
   for (std::size_t f = 0; f < knee.size(); ++f) {
     EXPECT_NEAR(angle[static_cast<Eigen::Index>(f)], knee[f], 1e-12);
     EXPECT_EQ(run.column("knee_flag")[static_cast<Eigen::Index>(f)], 0.0);
   }
-  EXPECT_EQ(run.series->series[0].unit, "deg");
-  EXPECT_DOUBLE_EQ(run.series->fps, 50.0);
+  EXPECT_EQ(run.series().series[0].unit, "deg");
+  EXPECT_DOUBLE_EQ(run.series().fps, 50.0);
   // Segment names with a model: thigh = hip -> knee, shank = knee -> ankle; the angle
   // between them is 180 − knee angle.
   const auto model = leg_model();
-  const auto by_name = plugin.run({{"a", "thigh"}, {"b", "shank"}, {"name", "k"}}, leg(knee), &model);
+  const auto by_name = plugin.run({{"a", "thigh"}, {"b", "shank"}, {"name", "k"}}, {{"points", leg(knee)}}, &model);
   for (std::size_t f = 0; f < knee.size(); ++f)
     EXPECT_NEAR(by_name.column("k")[static_cast<Eigen::Index>(f)], 180.0 - knee[f], 1e-12);
 }
 
 TEST(RelativeAnglePlugin, ZeroLengthAndMissingFramesAreFlaggedNotSilent) {
-  LoadedPlugin plugin("metric_relative_angle");
+  const auto plugin = kinelab::test::stock_plugin("metric_relative_angle");
   auto points = leg({170.0, 150.0, 130.0, 110.0});
   kinelab::test::set_point(*points, "ankle", 1, points->at(1, 1));              // zero-length shank
   kinelab::test::set_point(*points, "hip", 2, Eigen::Vector3d::Constant(std::nan("")));  // missing
-  const auto run = plugin.run({{"a", pair("knee", "hip")}, {"b", pair("knee", "ankle")}, {"name", "knee"}}, points);
+  const auto run = plugin.run({{"a", pair("knee", "hip")}, {"b", pair("knee", "ankle")}, {"name", "knee"}}, {{"points", points}});
   EXPECT_TRUE(std::isnan(run.column("knee")[1]));
   EXPECT_TRUE(std::isnan(run.column("knee")[2]));
   EXPECT_EQ(run.column("knee_flag")[1], 2.0);
@@ -84,7 +83,7 @@ TEST(RelativeAnglePlugin, ZeroLengthAndMissingFramesAreFlaggedNotSilent) {
 }
 
 TEST(RelativeAnglePlugin, BadInputs) {
-  LoadedPlugin plugin("metric_relative_angle");
+  const auto plugin = kinelab::test::stock_plugin("metric_relative_angle");
   const auto model = leg_model();
   expect_throw_with([&] { plugin.create({{"a", "thigh"}, {"b", "shank"}}); }, "no body model");
   expect_throw_with([&] { plugin.create({{"a", "arm"}, {"b", "shank"}}, &model); }, "segment 'arm' is not in body model");
@@ -93,13 +92,13 @@ TEST(RelativeAnglePlugin, BadInputs) {
   expect_throw_with([&] { plugin.create({{"a", Value(Value::List{Value("knee")})}, {"b", "shank"}}, &model); },
                     "expected a segment name or a landmark pair");
   // Data errors: unknown landmark, all missing, zero length everywhere.
-  expect_throw_with([&] { plugin.run({{"a", pair("knee", "heel")}, {"b", pair("knee", "ankle")}}, leg({90.0})); },
+  expect_throw_with([&] { plugin.run({{"a", pair("knee", "heel")}, {"b", pair("knee", "ankle")}}, {{"points", leg({90.0})}}); },
                     "'heel' not in the 3D points");
   auto missing = leg({90.0, 80.0});
   for (int f = 0; f < 2; ++f) kinelab::test::set_point(*missing, "hip", f, Eigen::Vector3d::Constant(std::nan("")));
-  expect_throw_with([&] { plugin.run({{"a", pair("knee", "hip")}, {"b", pair("knee", "ankle")}}, missing); },
+  expect_throw_with([&] { plugin.run({{"a", pair("knee", "hip")}, {"b", pair("knee", "ankle")}}, {{"points", missing}}); },
                     "landmark 'hip' has no position in any of the 2 frames");
-  expect_throw_with([&] { plugin.run({{"a", pair("knee", "knee2")}, {"b", pair("knee", "ankle")}}, [] {
+  expect_throw_with([&] { plugin.run({{"a", pair("knee", "knee2")}, {"b", pair("knee", "ankle")}}, {{"points", [] {
                        auto p = kinelab::test::make_points({"knee", "knee2", "ankle"}, 3, 50.0);
                        for (int f = 0; f < 3; ++f) {
                          kinelab::test::set_point(*p, "knee", f, {0, 0.5, 0});
@@ -107,19 +106,19 @@ TEST(RelativeAnglePlugin, BadInputs) {
                          kinelab::test::set_point(*p, "ankle", f, {0, 0.1, 0});
                        }
                        return p;
-                     }()); },
+                     }()}}); },
                     "zero length in every frame");
 }
 
 TEST(ProjectedAnglePlugin, SignsAndViews) {
-  LoadedPlugin plugin("metric_projected_angle");
+  const auto plugin = kinelab::test::stock_plugin("metric_projected_angle");
   // a = knee -> hip (up, +Y), b = knee -> ankle, ankle behind the knee (−X) for knee < 180.
   const auto points = leg({90.0, 135.0});
   const std::map<std::string, Value> base{{"a", pair("knee", "hip")}, {"b", pair("knee", "ankle")}, {"name", "p"}};
   auto with_view = [&](Value view) {
     auto p = base;
     p["view"] = std::move(view);
-    return plugin.run(p, points).column("p");
+    return plugin.run(p, {{"points", points}}).column("p");
   };
   // Seen along +Z: from +Y to −X is counter-clockwise about +Z (Z × Y = −X): +90 deg at a 90-deg knee.
   EXPECT_NEAR(with_view("Z")[0], 90.0, 1e-12);
@@ -128,7 +127,7 @@ TEST(ProjectedAnglePlugin, SignsAndViews) {
   EXPECT_NEAR(with_view(Value(Value::List{Value(0.0), Value(0.0), Value(2.0)}))[0], 90.0, 1e-12);
   // a along the view in every frame: a clear error.
   expect_throw_with([&] {
-    plugin.run({{"a", pair("knee", "hip")}, {"b", pair("knee", "ankle")}, {"view", pair("knee", "hip")}}, points);
+    plugin.run({{"a", pair("knee", "hip")}, {"b", pair("knee", "ankle")}, {"view", pair("knee", "hip")}}, {{"points", points}});
   }, "undefined in every frame");
   // A landmark-pair view: "toe" placed at knee + (0, 0, 1), so view [knee, toe] is +Z.
   auto pts = leg({90.0, 135.0, 100.0});
@@ -137,7 +136,7 @@ TEST(ProjectedAnglePlugin, SignsAndViews) {
   kinelab::test::set_point(*pts, "ankle", 2, pts->at(2, 1) + Eigen::Vector3d(0, 0, -0.4));
   const auto run = plugin.run({{"a", pair("knee", "hip")}, {"b", pair("knee", "ankle")}, {"view", pair("knee", "toe")},
                                {"name", "p"}},
-                              pts);
+                              {{"points", pts}});
   EXPECT_NEAR(run.column("p")[0], 90.0, 1e-12);
   EXPECT_NEAR(run.column("p")[1], 135.0, 1e-12);
   EXPECT_TRUE(std::isnan(run.column("p")[2]));
@@ -146,7 +145,7 @@ TEST(ProjectedAnglePlugin, SignsAndViews) {
 }
 
 TEST(ProjectedAnglePlugin, BadViews) {
-  LoadedPlugin plugin("metric_projected_angle");
+  const auto plugin = kinelab::test::stock_plugin("metric_projected_angle");
   const std::map<std::string, Value> base{{"a", pair("knee", "hip")}, {"b", pair("knee", "ankle")}};
   auto with_view = [&](Value view) {
     auto p = base;
@@ -161,7 +160,7 @@ TEST(ProjectedAnglePlugin, BadViews) {
 }
 
 TEST(PlaneAnglePlugin, ThighAgainstTheVerticalInTheSagittalPlane) {
-  LoadedPlugin plugin("metric_plane_angle");
+  const auto plugin = kinelab::test::stock_plugin("metric_plane_angle");
   const auto model = leg_model();
   auto points = kinelab::test::make_points({"hip", "knee", "ankle", "toe"}, 3, 50.0);
   // Thigh hip -> knee swinging: forward (knee ahead, +X), vertical, backward; with a lateral
@@ -173,7 +172,7 @@ TEST(PlaneAnglePlugin, ThighAgainstTheVerticalInTheSagittalPlane) {
     kinelab::test::set_point(*points, "ankle", f, {1.0, 0.1, 0.1});
     kinelab::test::set_point(*points, "toe", f, {1.1, 0.0, 0.1});
   }
-  const auto run = plugin.run({{"segment", "thigh"}, {"plane", "XY"}, {"axis", "-Y"}, {"name", "thigh_sag"}}, points, &model);
+  const auto run = plugin.run({{"segment", "thigh"}, {"plane", "XY"}, {"axis", "-Y"}, {"name", "thigh_sag"}}, {{"points", points}}, &model);
   for (int f = 0; f < 3; ++f) {
     const auto& o = knee_offset[static_cast<std::size_t>(f)];
     EXPECT_NEAR(run.column("thigh_sag")[f], std::atan2(o.x(), -o.y()) * kDeg, 1e-12) << f;  // forward positive
@@ -181,16 +180,16 @@ TEST(PlaneAnglePlugin, ThighAgainstTheVerticalInTheSagittalPlane) {
   EXPECT_GT(run.column("thigh_sag")[0], 0.0);
   EXPECT_LT(run.column("thigh_sag")[2], 0.0);
   // The reversed plane name turns the other way; YZ (frontal) against −Y.
-  const auto rev = plugin.run({{"segment", "thigh"}, {"plane", "YX"}, {"axis", "-Y"}, {"name", "t"}}, points, &model);
+  const auto rev = plugin.run({{"segment", "thigh"}, {"plane", "YX"}, {"axis", "-Y"}, {"name", "t"}}, {{"points", points}}, &model);
   EXPECT_NEAR(rev.column("t")[0], -run.column("thigh_sag")[0], 1e-12);
-  const auto front = plugin.run({{"segment", pair("hip", "knee")}, {"plane", "YZ"}, {"axis", "-Y"}, {"name", "t"}}, points);
+  const auto front = plugin.run({{"segment", pair("hip", "knee")}, {"plane", "YZ"}, {"axis", "-Y"}, {"name", "t"}}, {{"points", points}});
   // YZ: positive from Y towards Z (about +X). −Y rotated by +90 about +X gives −Z, so a knee
   // offset (·, −0.4, 0.2) (towards +Z) is at atan2(−0.2, 0.4) = −26.6 deg.
   EXPECT_NEAR(front.column("t")[2], std::atan2(-0.2, 0.4) * kDeg, 1e-12);
 }
 
 TEST(PlaneAnglePlugin, BadInputs) {
-  LoadedPlugin plugin("metric_plane_angle");
+  const auto plugin = kinelab::test::stock_plugin("metric_plane_angle");
   expect_throw_with([&] { plugin.create({{"segment", pair("hip", "knee")}, {"plane", "XY"}, {"axis", "Z"}}); },
                     "does not lie in plane XY");
   auto points = kinelab::test::make_points({"hip", "knee"}, 2, 50.0);
@@ -198,6 +197,6 @@ TEST(PlaneAnglePlugin, BadInputs) {
     kinelab::test::set_point(*points, "hip", f, {0, 1, 0});
     kinelab::test::set_point(*points, "knee", f, {0, 1, 0.5});  // along Z: perpendicular to XY
   }
-  expect_throw_with([&] { plugin.run({{"segment", pair("hip", "knee")}, {"plane", "XY"}, {"axis", "X"}}, points); },
+  expect_throw_with([&] { plugin.run({{"segment", pair("hip", "knee")}, {"plane", "XY"}, {"axis", "X"}}, {{"points", points}}); },
                     "perpendicular to plane XY in every frame");
 }

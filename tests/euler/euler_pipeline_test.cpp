@@ -12,7 +12,7 @@
 #include <kinelab/math/euler.hpp>
 #include <kinelab/math/rotation.hpp>
 
-#include "plugin_harness.hpp"
+#include "metric_fixture.hpp"
 #include "support/test_support.hpp"
 
 namespace km = kinelab::math;

@@ -10,12 +10,11 @@
 #include <kinelab/math/euler.hpp>
 #include <kinelab/math/rotation.hpp>
 
-#include "plugin_harness.hpp"
+#include "metric_fixture.hpp"
 #include "synthetic_motion.hpp"
 
 namespace km = kinelab::math;
 using kinelab::Value;
-using kinelab::test::LoadedPlugin;
 using kinelab::test::pair;
 
 namespace {
@@ -68,19 +67,19 @@ kinelab::BodyModel leg_model() {
 }  // namespace
 
 TEST(EulerPlugin, PaperSequenceGivesBackKnownAnglesAndBothAngularVelocities) {
-  LoadedPlugin plugin("metric_euler");
+  const auto plugin = kinelab::test::stock_plugin("metric_euler");
   EXPECT_EQ(plugin.plugin().info().name, "metric.euler");
   const double fps = 100.0, h = 1.0 / fps;
   // Ψ stays within 0.4..1.6 rad (away from the XYX gimbal lock at 0 and π).
   const kinelab::test::Motion m{{0.2, 1.0, -0.3}, {0.9, 0.6, 1.1}, {2.0, 3.0, 4.0}, {0.1, 0.7, -0.3}};
   const int n = 201;
-  const auto run = plugin.run(thigh_params(), thigh_motion(km::EulerSequence::XYX, m, n, fps));
+  const auto run = plugin.run(thigh_params(), {{"points", thigh_motion(km::EulerSequence::XYX, m, n, fps)}});
   const auto theta = run.column("thigh_theta"), psi = run.column("thigh_psi"), phi = run.column("thigh_phi");
   const auto flag = run.column("thigh_flag");
   std::array<Eigen::VectorXd, 3> w{run.column("thigh_wx"), run.column("thigh_wy"), run.column("thigh_wz")};
   std::array<Eigen::VectorXd, 3> wr{run.column("thigh_wx_r"), run.column("thigh_wy_r"), run.column("thigh_wz_r")};
-  EXPECT_EQ(run.series->series[static_cast<std::size_t>(*run.series->index("thigh_theta"))].unit, "deg");
-  EXPECT_EQ(run.series->series[static_cast<std::size_t>(*run.series->index("thigh_wx"))].unit, "deg/s");
+  EXPECT_EQ(run.series().series[static_cast<std::size_t>(*run.series().index("thigh_theta"))].unit, "deg");
+  EXPECT_EQ(run.series().series[static_cast<std::size_t>(*run.series().index("thigh_wx"))].unit, "deg/s");
   double worst_angle = 0.0, worst_w = 0.0, worst_wr = 0.0, worst_ratio = 0.0;
   for (int f = 0; f < n; ++f) {
     const double t = f * h;
@@ -121,15 +120,15 @@ TEST(EulerPlugin, PaperSequenceGivesBackKnownAnglesAndBothAngularVelocities) {
 }
 
 TEST(EulerPlugin, OtherSequencesAreNamedByNumber) {
-  LoadedPlugin plugin("metric_euler");
+  const auto plugin = kinelab::test::stock_plugin("metric_euler");
   const kinelab::test::Motion m{{0.2, 0.3, -0.3}, {0.9, 0.6, 1.1}, {2.0, 3.0, 4.0}, {0.1, 0.7, -0.3}};
   for (const char* seq : {"ZXY", "XYZ", "YXZ", "ZYZ"}) {
     const auto s = *km::parse_euler_sequence(seq);
     // For the proper ZYZ keep the middle angle away from 0.
     kinelab::test::Motion mm = m;
     if (km::is_proper_euler(s)) mm.q0[1] = 1.2;
-    const auto run = plugin.run(thigh_params({{"sequence", seq}}), thigh_motion(s, mm, 101, 100.0));
-    EXPECT_FALSE(run.series->index("thigh_theta")) << seq;
+    const auto run = plugin.run(thigh_params({{"sequence", seq}}), {{"points", thigh_motion(s, mm, 101, 100.0)}});
+    EXPECT_FALSE(run.series().index("thigh_theta")) << seq;
     double worst = 0.0;
     for (int f = 0; f < 101; ++f)
       for (int k = 0; k < 3; ++k)
@@ -139,7 +138,7 @@ TEST(EulerPlugin, OtherSequencesAreNamedByNumber) {
 }
 
 TEST(EulerPlugin, ThreeFullTurnsGiveAContinuousUnwrappedAngle) {
-  LoadedPlugin plugin("metric_euler");
+  const auto plugin = kinelab::test::stock_plugin("metric_euler");
   const int n = 301;
   auto points = kinelab::test::make_points({"hip", "knee", "ankle"}, n, 100.0);
   std::vector<double> truth(n);
@@ -148,8 +147,8 @@ TEST(EulerPlugin, ThreeFullTurnsGiveAContinuousUnwrappedAngle) {
     place_thigh(*points, f, km::euler_to_matrix(km::EulerSequence::XYX, {truth[static_cast<std::size_t>(f)], 0.8, 0.2}),
                 1.0, Eigen::Vector3d::Zero());
   }
-  const auto unwrapped = plugin.run(thigh_params(), points).column("thigh_theta");
-  const auto wrapped = plugin.run(thigh_params({{"unwrap", false}}), points).column("thigh_theta");
+  const auto unwrapped = plugin.run(thigh_params(), {{"points", points}}).column("thigh_theta");
+  const auto wrapped = plugin.run(thigh_params({{"unwrap", false}}), {{"points", points}}).column("thigh_theta");
   double max_step = 0.0;
   for (int f = 0; f < n; ++f) {
     EXPECT_NEAR(unwrapped[f], truth[static_cast<std::size_t>(f)] * kDeg, 1e-9) << f;
@@ -162,7 +161,7 @@ TEST(EulerPlugin, ThreeFullTurnsGiveAContinuousUnwrappedAngle) {
   EXPECT_NEAR(max_step, 3.6, 1e-9);  // 1080 deg over 300 frames, no jump anywhere
   // Constant rate about lab X, 1080 deg in 3 s = 360 deg/s: the body-frame ω is
   // Rᵀ (360, 0, 0) deg/s = 360 (cos Ψ, sin Ψ sin Φ, sin Ψ cos Φ) (eq. 19's first column).
-  const auto run = plugin.run(thigh_params(), points);
+  const auto run = plugin.run(thigh_params(), {{"points", points}});
   const double w = 360.0;
   for (int f : {0, 50, 150, 300}) {
     EXPECT_NEAR(run.column("thigh_wx")[f], w * std::cos(0.8), 1e-9) << f;
@@ -176,13 +175,13 @@ TEST(EulerPlugin, ThreeFullTurnsGiveAContinuousUnwrappedAngle) {
 
 TEST(EulerPlugin, TurnsThroughTheGimbalLockAreFlaggedInterpolatedAndContinuous) {
   // Ψ (the middle angle) turns three times; every sample at Ψ = kπ is a gimbal lock of XYX.
-  LoadedPlugin plugin("metric_euler");
+  const auto plugin = kinelab::test::stock_plugin("metric_euler");
   const int n = 301;
   auto points = kinelab::test::make_points({"hip", "knee", "ankle"}, n, 100.0);
   for (int f = 0; f < n; ++f)
     place_thigh(*points, f, km::euler_to_matrix(km::EulerSequence::XYX, {0.4, kPi * (f + 5) / 50.0, -0.2}), 1.0,
                 Eigen::Vector3d::Zero());
-  const auto run = plugin.run(thigh_params(), points);
+  const auto run = plugin.run(thigh_params(), {{"points", points}});
   const auto theta = run.column("thigh_theta"), psi = run.column("thigh_psi"), phi = run.column("thigh_phi"),
              flag = run.column("thigh_flag");
   int flagged = 0;
@@ -200,7 +199,7 @@ TEST(EulerPlugin, TurnsThroughTheGimbalLockAreFlaggedInterpolatedAndContinuous) 
 }
 
 TEST(EulerPlugin, ParallelSegmentsAreFlaggedAndInterpolated) {
-  LoadedPlugin plugin("metric_euler");
+  const auto plugin = kinelab::test::stock_plugin("metric_euler");
   const kinelab::test::Motion m{{0.2, 1.0, -0.3}, {0.9, 0.6, 1.1}, {2.0, 3.0, 4.0}, {0.1, 0.7, -0.3}};
   auto points = thigh_motion(km::EulerSequence::XYX, m, 60, 100.0);
   // Frames 10–12: a straight leg (shank along the thigh), the frame is undefined (eq. 9 = 0).
@@ -208,7 +207,7 @@ TEST(EulerPlugin, ParallelSegmentsAreFlaggedAndInterpolated) {
     const auto hip = points->at(f, 0), knee = points->at(f, 1);
     kinelab::test::set_point(*points, "ankle", f, knee + (knee - hip));
   }
-  const auto run = plugin.run(thigh_params(), points);
+  const auto run = plugin.run(thigh_params(), {{"points", points}});
   const auto theta = run.column("thigh_theta"), flag = run.column("thigh_flag");
   for (int f = 10; f <= 12; ++f) {
     EXPECT_EQ(flag[f], 1.0);
@@ -222,12 +221,12 @@ TEST(EulerPlugin, ParallelSegmentsAreFlaggedAndInterpolated) {
 }
 
 TEST(EulerPlugin, MissingLandmarksGiveNaNFlaggedAndLogged) {
-  LoadedPlugin plugin("metric_euler");
+  const auto plugin = kinelab::test::stock_plugin("metric_euler");
   const kinelab::test::Motion m{{0.2, 1.0, -0.3}, {0.9, 0.6, 1.1}, {2.0, 3.0, 4.0}, {0.1, 0.7, -0.3}};
   auto points = thigh_motion(km::EulerSequence::XYX, m, 60, 100.0);
   const double nan = std::nan("");
   for (int f = 20; f <= 22; ++f) kinelab::test::set_point(*points, "knee", f, Eigen::Vector3d::Constant(nan));
-  const auto run = plugin.run(thigh_params(), points);
+  const auto run = plugin.run(thigh_params(), {{"points", points}});
   for (int f = 20; f <= 22; ++f) {
     EXPECT_TRUE(std::isnan(run.column("thigh_psi")[f]));
     EXPECT_TRUE(std::isnan(run.column("thigh_wx")[f]));
@@ -240,13 +239,13 @@ TEST(EulerPlugin, MissingLandmarksGiveNaNFlaggedAndLogged) {
 }
 
 TEST(EulerPlugin, BodyModelSegmentsAdjacentAndMassCentre) {
-  LoadedPlugin plugin("metric_euler");
+  const auto plugin = kinelab::test::stock_plugin("metric_euler");
   const kinelab::BodyModel model = leg_model();
   const kinelab::test::Motion m{{0.2, 1.0, -0.3}, {0.9, 0.6, 1.1}, {2.0, 3.0, 4.0}, {0.1, 0.7, -0.3}};
   auto points = thigh_motion(km::EulerSequence::XYX, m, 30, 100.0);
-  const auto by_name = plugin.run({{"segment", "thigh"}}, points, &model);  // adjacent and ratio from the model
-  const auto by_pair = plugin.run(thigh_params({{"mass_centre", 0.4095}}), points);
-  EXPECT_TRUE(by_name.series->index("thigh_theta"));  // name defaults to the segment's name
+  const auto by_name = plugin.run({{"segment", "thigh"}}, {{"points", points}}, &model);  // adjacent and ratio from the model
+  const auto by_pair = plugin.run(thigh_params({{"mass_centre", 0.4095}}), {{"points", points}});
+  EXPECT_TRUE(by_name.series().index("thigh_theta"));  // name defaults to the segment's name
   for (const char* c : {"thigh_theta", "thigh_psi", "thigh_phi", "thigh_origin_X", "thigh_origin_Y"})
     for (int f = 0; f < 30; ++f) EXPECT_DOUBLE_EQ(by_name.column(c)[f], by_pair.column(c)[f]) << c;
   // origin = hip + 0.4095 (knee − hip)
@@ -256,7 +255,7 @@ TEST(EulerPlugin, BodyModelSegmentsAdjacentAndMassCentre) {
 }
 
 TEST(EulerPlugin, BadInputsGiveClearErrors) {
-  LoadedPlugin plugin("metric_euler");
+  const auto plugin = kinelab::test::stock_plugin("metric_euler");
   const kinelab::BodyModel model = leg_model();
   auto expect_param_error = [&](std::map<std::string, Value> params, const kinelab::BodyModel* mdl,
                                 const std::string& param, const std::string& text) {
@@ -280,13 +279,24 @@ TEST(EulerPlugin, BadInputsGiveClearErrors) {
                      "must differ");
   expect_param_error({{"segment", Value(3.0)}, {"adjacent", pair("knee", "ankle")}}, nullptr, "segment",
                      "expected a segment name or a landmark pair");
-  expect_param_error(thigh_params({{"sequence", "XXY"}}), nullptr, "sequence", "not 'paper'");
+  // The host's choice check (shared by the kit) refuses a sequence before create() does...
+  expect_param_error(thigh_params({{"sequence", "XXY"}}), nullptr, "sequence", "'XXY' is not one of: paper, XYX");
+  // ...and create() itself still refuses one handed to it unchecked.
+  try {
+    auto unchecked = plugin.params(thigh_params()).all();
+    unchecked["sequence"] = Value("XXY");
+    plugin.plugin().create(kinelab::Params(unchecked), kinelab::StageSetup{});
+    ADD_FAILURE() << "no ParamError for sequence";
+  } catch (const kinelab::ParamError& e) {
+    EXPECT_EQ(e.param(), "sequence");
+    EXPECT_NE(std::string(e.what()).find("not 'paper'"), std::string::npos) << e.what();
+  }
 
   const kinelab::test::Motion m{{0.2, 1.0, -0.3}, {0.9, 0.6, 1.1}, {2.0, 3.0, 4.0}, {0.1, 0.7, -0.3}};
   auto expect_data_error = [&](std::shared_ptr<const kinelab::Points3D> pts, const std::string& text,
                                std::map<std::string, Value> params = thigh_params()) {
     try {
-      plugin.run(std::move(params), std::move(pts));
+      plugin.run(std::move(params), {{"points", std::move(pts)}});
       ADD_FAILURE() << "no DataError: " << text;
     } catch (const kinelab::DataError& e) {
       EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();

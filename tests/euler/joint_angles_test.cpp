@@ -15,12 +15,11 @@
 #include <kinelab/math/joint_coordinate_system.hpp>
 #include <kinelab/math/rotation.hpp>
 
-#include "plugin_harness.hpp"
+#include "metric_fixture.hpp"
 #include "support/test_support.hpp"
 
 namespace km = kinelab::math;
 using kinelab::Value;
-using kinelab::test::LoadedPlugin;
 
 namespace {
 
@@ -128,12 +127,12 @@ TEST(JointAngles, GroodSuntayEqualsZXYOfTheRelativeRotation) {
 }
 
 TEST(JointAngles, KnownClinicalAnglesBothSidesHipAndKnee) {
-  LoadedPlugin plugin("metric_joint_angles");
+  const auto plugin = kinelab::test::stock_plugin("metric_joint_angles");
   const Scene s = random_scene(50, false, 5);
   for (const std::string side : {"right", "left"})
     for (const std::string joint : {"hip", "knee"}) {
       const auto run = plugin.run({{"joint", Value(joint)}, {"side", Value(side)}, {"landmarks", role_map(side, true, true)}},
-                                  s.points);
+                                  {{"points", s.points}});
       const std::string name = side + "_" + joint;
       double worst = 0.0;
       for (int f = 0; f < 50; ++f) {
@@ -152,13 +151,13 @@ TEST(JointAngles, SignsOfSimplePoses) {
   // Right leg, pelvis aligned with the lab (X forward, Y up, Z right): knee in front of the
   // hip is hip flexion; ankle behind the knee is knee flexion; knee moved towards the
   // midline (−Z for the right leg) is hip adduction.
-  LoadedPlugin plugin("metric_joint_angles");
+  const auto plugin = kinelab::test::stock_plugin("metric_joint_angles");
   auto p = kinelab::test::make_points(kLandmarks, 1, 100.0);
   place_body(*p, 0, Eigen::Matrix3d::Identity(), {0, 1, 0}, Pose{{30, 10, 0}, {40, 0, 0}}, Pose{{-10, -5, 0}, {5, 0, 0}});
   EXPECT_GT(p->at(0, *p->landmark_index("right_knee")).x(), 0.0);                                   // knee forward
   EXPECT_LT(p->at(0, *p->landmark_index("right_knee")).z(), 0.09);                                  // knee medial
   EXPECT_LT(p->at(0, *p->landmark_index("right_ankle")).x(), p->at(0, *p->landmark_index("right_knee")).x() + 0.0);
-  const auto hip = plugin.run({{"joint", "hip"}, {"side", "right"}, {"landmarks", role_map("right", true, true)}}, p);
+  const auto hip = plugin.run({{"joint", "hip"}, {"side", "right"}, {"landmarks", role_map("right", true, true)}}, {{"points", p}});
   EXPECT_NEAR(hip.column("right_hip_flexion")[0], 30.0, 1e-9);
   EXPECT_NEAR(hip.column("right_hip_adduction")[0], 10.0, 1e-9);
   // Left hip abducted by 5: knee further left (more −Z) than the hip.
@@ -166,9 +165,9 @@ TEST(JointAngles, SignsOfSimplePoses) {
 }
 
 TEST(JointAngles, WithoutCondylesTheKneeAdductionIsZeroAndFlexionIsTheSegmentAngle) {
-  LoadedPlugin plugin("metric_joint_angles");
+  const auto plugin = kinelab::test::stock_plugin("metric_joint_angles");
   const Scene s = random_scene(40, false, 9);
-  const auto run = plugin.run({{"joint", "knee"}, {"side", "right"}}, s.points);
+  const auto run = plugin.run({{"joint", "knee"}, {"side", "right"}}, {{"points", s.points}});
   const auto hip = *s.points->landmark_index("right_hip"), knee = *s.points->landmark_index("right_knee"),
              ankle = *s.points->landmark_index("right_ankle");
   for (int f = 0; f < 40; ++f) {
@@ -183,9 +182,9 @@ TEST(JointAngles, WithoutCondylesTheKneeAdductionIsZeroAndFlexionIsTheSegmentAng
 TEST(JointAngles, WithoutCondylesTheHipIsExactWhenTheKneeOnlyFlexes) {
   // The femur's z is then the normal of the hip-knee-ankle plane, which for a pure-flexion
   // knee is the femur's true z.
-  LoadedPlugin plugin("metric_joint_angles");
+  const auto plugin = kinelab::test::stock_plugin("metric_joint_angles");
   const Scene s = random_scene(40, true, 13);
-  const auto run = plugin.run({{"joint", "hip"}, {"side", "left"}}, s.points);
+  const auto run = plugin.run({{"joint", "hip"}, {"side", "left"}}, {{"points", s.points}});
   for (int f = 0; f < 40; ++f) {
     const Eigen::Vector3d got(run.column("left_hip_flexion")[f], run.column("left_hip_adduction")[f],
                               run.column("left_hip_rotation")[f]);
@@ -194,20 +193,20 @@ TEST(JointAngles, WithoutCondylesTheHipIsExactWhenTheKneeOnlyFlexes) {
 }
 
 TEST(JointAngles, StraightKneeWithoutCondylesIsInterpolatedAndFlagged) {
-  LoadedPlugin plugin("metric_joint_angles");
+  const auto plugin = kinelab::test::stock_plugin("metric_joint_angles");
   auto p = kinelab::test::make_points(kLandmarks, 5, 100.0);
   for (int f = 0; f < 5; ++f) {
     const double knee_flexion = f == 2 ? 0.0 : 10.0 + 5 * f;  // frame 2: straight, the leg plane is undefined
     place_body(*p, f, Eigen::Matrix3d::Identity(), {0, 1, 0}, Pose{{20, 0, 0}, {knee_flexion, 0, 0}}, Pose{{0, 0, 0}, {10, 0, 0}});
   }
-  const auto run = plugin.run({{"joint", "hip"}, {"side", "right"}}, p);
+  const auto run = plugin.run({{"joint", "hip"}, {"side", "right"}}, {{"points", p}});
   EXPECT_EQ(run.column("right_hip_flag")[2], 1.0);
   EXPECT_NEAR(run.column("right_hip_flexion")[2], 20.0, 1e-9);  // interpolated between two 20s
   EXPECT_EQ(run.column("right_hip_flag")[1], 0.0);
 }
 
 TEST(JointAngles, BadParameters) {
-  LoadedPlugin plugin("metric_joint_angles");
+  const auto plugin = kinelab::test::stock_plugin("metric_joint_angles");
   auto expect_param = [&](std::map<std::string, Value> params, const kinelab::BodyModel* model, const std::string& text) {
     try {
       plugin.create(std::move(params), model);
@@ -228,7 +227,7 @@ TEST(JointAngles, BadParameters) {
   // Data: a missing landmark is named.
   auto p = kinelab::test::make_points({"right_hip", "right_knee"}, 2, 100.0);
   try {
-    plugin.run({{"joint", "knee"}, {"side", "right"}}, p);
+    plugin.run({{"joint", "knee"}, {"side", "right"}}, {{"points", p}});
     ADD_FAILURE();
   } catch (const kinelab::DataError& e) {
     EXPECT_NE(std::string(e.what()).find("'right_ankle', 'right_toe' not in the 3D points"), std::string::npos) << e.what();
@@ -334,11 +333,11 @@ TEST(JointAngles, RealRunningKneeFlexionFollowsOpenSim) {
                                                           "RMMALv", "RTOE", "RHJC_est"});
   add_harrington_right_hip(*points);
   const auto mot = read_mot(dir / "ik_output_run.mot");
-  LoadedPlugin plugin("metric_joint_angles");
+  const auto plugin = kinelab::test::stock_plugin("metric_joint_angles");
   Value::Map roles{{"hip", Value("RHJC_est")},        {"toe", Value("RTOE")},
                    {"knee_lateral", Value("RLFCv")},   {"knee_medial", Value("RMFCv")},
                    {"ankle_lateral", Value("RLMALv")}, {"ankle_medial", Value("RMMALv")}};
-  const auto run = plugin.run({{"joint", "knee"}, {"side", "right"}, {"landmarks", Value(roles)}}, points);
+  const auto run = plugin.run({{"joint", "knee"}, {"side", "right"}, {"landmarks", Value(roles)}}, {{"points", points}});
   const auto flexion = run.column("right_knee_flexion");
   const auto& time = mot.at("time");
   const auto& opensim = mot.at("knee_angle_r");

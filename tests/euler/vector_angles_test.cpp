@@ -69,6 +69,36 @@ TEST(ProjectedAngle, SignsRangeAndCounterClockwiseConvention) {
   EXPECT_NEAR(*km::projected_angle_rad(Y, Z, X), kPi / 2, 1e-15);
 }
 
+// The paper's sign (Yamada et al. 1987, eqs 21-27): the angle of r2 (b) against r1 (a) seen
+// FROM r3 (view), counter-clockwise positive in that picture. The picture is built here
+// independently of eqs 21-27: an eye at the tip of `view` looking back at the origin (looking
+// direction d = -view) with an up vector u; picture right = d x u (a camera looking along -Z
+// with up +Y has right +X). Counter-clockwise in the picture turns right towards up.
+TEST(ProjectedAngle, SignIsCounterClockwiseSeenFromTheViewVector) {
+  auto seen_from = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& view) {
+    const Eigen::Vector3d d = -view.normalized();
+    const Eigen::Vector3d helper = std::abs(d.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+    const Eigen::Vector3d up = (helper - helper.dot(d) * d).normalized();
+    const Eigen::Vector3d right = d.cross(up);
+    const double ax = a.dot(right), ay = a.dot(up), bx = b.dot(right), by = b.dot(up);
+    return std::atan2(ax * by - ay * bx, ax * bx + ay * by);
+  };
+  // Closed form: seen from +Z (the eye above the XY plane), X -> Y turns counter-clockwise.
+  EXPECT_NEAR(seen_from(X, Y, Z), kPi / 2, 1e-15);
+  EXPECT_NEAR(*km::projected_angle_rad(X, Y, Z), kPi / 2, 1e-15);
+  std::mt19937 rng(87);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int i = 0; i < 500; ++i) {
+    const Eigen::Vector3d a(u(rng), u(rng), u(rng)), b(u(rng), u(rng), u(rng)), v(u(rng), u(rng), u(rng));
+    const double want = seen_from(a, b, v);
+    if (std::abs(std::abs(want) - kPi) < 1e-6) continue;  // +-180 is one angle with two signs
+    // Both are atan2 of O(1) terms from unit-scale vectors: agreement to 1e-12 rad.
+    const auto got = km::projected_angle_rad(a, b, v);
+    ASSERT_TRUE(got) << i;
+    EXPECT_NEAR(*got, want, 1e-12) << i;
+  }
+}
+
 TEST(ProjectedAngle, RandomVectorsAgreeWithTheClosedForm) {
   // Independent closed form: θ = atan2(v̂·(a × b), a·b − (a·v̂)(b·v̂)).
   std::mt19937_64 rng(13);

@@ -1,5 +1,5 @@
 // filter.butterworth's stage run directly (compiled from the plugin's sources) on Series and
-// Points3D, with a recording StageContext: the series port, series_names, the artifact.
+// Points3D, with the testing kit's StageContext: the series port, series_names, the artifact.
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -9,8 +9,10 @@
 
 #include <kinelab/math/butterworth.hpp>
 #include <kinelab/math/residual_analysis.hpp>
+#include <kinelab/testing.hpp>
 
 #include "butterworth_stage.hpp"
+#include "support/test_support.hpp"
 
 namespace {
 
@@ -18,36 +20,19 @@ using kinelab_filter::ButterworthSettings;
 using kinelab_filter::ButterworthStage;
 using kinelab_filter::CutoffMode;
 
-class RecordingLogger final : public kinelab::Logger {
- public:
-  void log(kinelab::LogLevel level, std::string_view message) override {
-    (level == kinelab::LogLevel::warn ? warnings : infos) += std::string(message) + "\n";
+// The testing kit's context, as the stage id "smooth" (which names its artifact), writing
+// into a fresh folder.
+struct SmoothContext {
+  kinelab::test::TempDir dir;
+  kinelab::testing::TestContext ctx{dir.path()};
+  SmoothContext() { ctx.set_stage_id("smooth"); }
+  // Every info line, one per line.
+  std::string infos() const {
+    std::string all;
+    for (const auto& l : ctx.log_lines())
+      if (l.level == kinelab::LogLevel::info) all += l.message + "\n";
+    return all;
   }
-  std::string infos, warnings;
-};
-
-class RecordingContext final : public kinelab::StageContext {
- public:
-  const std::string& stage_id() const override { return id_; }
-  kinelab::Logger& log() override { return logger; }
-  const kinelab::BodyModel* model() const override { return nullptr; }
-  unsigned threads() const override { return 1; }
-  std::filesystem::path write_artifact(const std::string& name, const std::string&,
-                                       const std::function<void(std::ostream&)>& write) override {
-    std::ostringstream os;
-    write(os);
-    artifacts[name] = os.str();
-    return name;
-  }
-  std::filesystem::path write_artifact_file(const std::string& name, const std::string&,
-                                            const std::function<void(const std::filesystem::path&)>&) override {
-    return name;
-  }
-  RecordingLogger logger;
-  std::map<std::string, std::string> artifacts;
-
- private:
-  std::string id_ = "smooth";
 };
 
 std::shared_ptr<kinelab::SeriesSet> make_series() {
@@ -73,7 +58,8 @@ TEST(FilterButterworthStage, FiltersTheSelectedSeriesAndPassesTheOthers) {
   ButterworthStage stage(settings);
   kinelab::Inputs inputs;
   inputs.add("series", std::shared_ptr<const kinelab::SeriesSet>(series));
-  RecordingContext ctx;
+  SmoothContext smooth;
+  auto& ctx = smooth.ctx;
   const kinelab::Outputs out = stage.run(inputs, ctx);
   ASSERT_EQ(out.items().size(), 1u);
   ASSERT_EQ(out.items()[0].first, "series");
@@ -92,8 +78,8 @@ TEST(FilterButterworthStage, FiltersTheSelectedSeriesAndPassesTheOthers) {
   }
   // The input was not modified (a new object was made).
   EXPECT_NE(series->values(1, 0), filtered.values(1, 0));
-  EXPECT_TRUE(ctx.artifacts.empty());  // fixed cutoff: no artifact
-  EXPECT_NE(ctx.logger.infos.find("cutoff 6 Hz"), std::string::npos) << ctx.logger.infos;
+  EXPECT_TRUE(ctx.artifacts().empty());  // fixed cutoff: no artifact
+  EXPECT_NE(smooth.infos().find("cutoff 6 Hz"), std::string::npos) << smooth.infos();
 }
 
 TEST(FilterButterworthStage, AutoCutoffPerSeriesIsWrittenAsAnArtifact) {
@@ -104,10 +90,12 @@ TEST(FilterButterworthStage, AutoCutoffPerSeriesIsWrittenAsAnArtifact) {
   ButterworthStage stage(settings);
   kinelab::Inputs inputs;
   inputs.add("series", std::shared_ptr<const kinelab::SeriesSet>(series));
-  RecordingContext ctx;
+  SmoothContext smooth;
+  auto& ctx = smooth.ctx;
   stage.run(inputs, ctx);
-  ASSERT_EQ(ctx.artifacts.count("smooth_cutoffs.csv"), 1u);
-  const std::string csv = ctx.artifacts["smooth_cutoffs.csv"];
+  ASSERT_EQ(ctx.artifacts().size(), 1u);
+  ASSERT_EQ(ctx.artifacts()[0].name, "smooth_cutoffs.csv");
+  const std::string csv = kinelab::test::read_file(ctx.artifacts()[0].path);
   const auto ra = kinelab::math::residual_analysis({series->values.col(0)}, 100.0);
   ASSERT_TRUE(ra.chosen_cutoff_hz);
   std::ostringstream want;
@@ -121,7 +109,8 @@ TEST(FilterButterworthStage, AutoCutoffPerSeriesIsWrittenAsAnArtifact) {
 }
 
 TEST(FilterButterworthStage, RejectsMissingInputsUnknownSeriesAndNoFrameRate) {
-  RecordingContext ctx;
+  SmoothContext smooth;
+  auto& ctx = smooth.ctx;
   ButterworthStage plain(ButterworthSettings{});
   EXPECT_THROW(plain.run(kinelab::Inputs{}, ctx), kinelab::DataError);
 
@@ -149,7 +138,8 @@ TEST(FilterButterworthStage, ALandmarkMissingInOneCoordinateIsMissingInAll) {
   ButterworthStage stage(ButterworthSettings{});
   kinelab::Inputs inputs;
   inputs.add("points", std::shared_ptr<const kinelab::Points3D>(points));
-  RecordingContext ctx;
+  SmoothContext smooth;
+  auto& ctx = smooth.ctx;
   const auto out = stage.run(inputs, ctx);
   const auto& p = *std::get<std::shared_ptr<const kinelab::Points3D>>(out.items()[0].second);
   for (int k = 0; k < 3; ++k) EXPECT_TRUE(std::isnan(p.xyz_m(20, k))) << k;

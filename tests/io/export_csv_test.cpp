@@ -9,15 +9,14 @@
 
 #include <kinelab/io/csv_table.hpp>
 
-#include "plugin_harness.hpp"
+#include "io_fixture.hpp"
 #include "support/test_support.hpp"
 
 namespace {
 
 using kinelab::Points3D;
 using kinelab::SeriesSet;
-using kinelab::test::LoadedPlugin;
-using kinelab::test::TestContext;
+using kinelab::testing::TestContext;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
@@ -53,24 +52,23 @@ std::shared_ptr<const SeriesSet> sample_series(const std::string& name, double f
 
 TEST(ExportCsv, RoundTripThroughInputPoints3dIsExact) {
   kinelab::test::TempDir dir;
-  TestContext ctx(dir.path());
+  TestContext ctx(dir.path(), 2);
   const auto points = sample_points(60000.0 / 1001.0);
-  LoadedPlugin exporter("export_csv");
-  kinelab::test::run_plugin(exporter, {{"prefix", "trial1_"}}, {{"points", kinelab::Data(points)}}, ctx);
-  EXPECT_EQ(ctx.artifacts(), (std::vector<std::string>{"trial1_points3d.csv", "trial1_points3d_residuals.csv"}));
+  const auto exporter = kinelab::test::stock_plugin("export_csv");
+  exporter.run({{"prefix", "trial1_"}}, {{"points", kinelab::Data(points)}}, ctx);
+  EXPECT_EQ(kinelab::test::artifact_names(ctx), (std::vector<std::string>{"trial1_points3d.csv", "trial1_points3d_residuals.csv"}));
   const std::string text = kinelab::test::read_file(dir / "trial1_points3d.csv");
   EXPECT_EQ(text.substr(0, text.find('\n')), "frame,time_s,right_hip_X,right_hip_Y,right_hip_Z,right_knee_X,right_knee_Y,right_knee_Z");
   const std::string residuals = kinelab::test::read_file(dir / "trial1_points3d_residuals.csv");
   EXPECT_EQ(residuals.substr(0, residuals.find('\n')),
             "frame,time_s,right_hip_residual_px,right_hip_cameras,right_knee_residual_px,right_knee_cameras");
 
-  LoadedPlugin reader("input_points3d");
-  TestContext ctx2(dir.path());
-  const auto out = kinelab::test::run_plugin(reader,
-                                             {{"file", (dir / "trial1_points3d.csv").string()},
+  const auto reader = kinelab::test::stock_plugin("input_points3d");
+  TestContext ctx2(dir.path(), 2);
+  const auto out = reader.run({{"file", (dir / "trial1_points3d.csv").string()},
                                               {"residuals", (dir / "trial1_points3d_residuals.csv").string()}},
                                              {}, ctx2);
-  const auto back = kinelab::test::outputs_of<Points3D>(out, "points").at(0);
+  const auto back = out.all<Points3D>("points").at(0);
   EXPECT_EQ(back->landmarks, points->landmarks);
   EXPECT_EQ(back->first_frame, -3);
   EXPECT_EQ(std::memcmp(&back->fps, &points->fps, sizeof(double)), 0) << back->fps;
@@ -89,14 +87,14 @@ TEST(ExportCsv, RoundTripThroughInputPoints3dIsExact) {
 
 TEST(ExportCsv, SeriesGoToOneFilePerTimeBaseWithJsonUnits) {
   kinelab::test::TempDir dir;
-  TestContext ctx(dir.path());
-  LoadedPlugin exporter("export_csv");
-  kinelab::test::run_plugin(exporter, {{"prefix", "out/"}},
+  TestContext ctx(dir.path(), 2);
+  const auto exporter = kinelab::test::stock_plugin("export_csv");
+  exporter.run({{"prefix", "out/"}},
                             {{"series", kinelab::Data(sample_series("knee", 100.0, 0))},
                              {"series", kinelab::Data(sample_series("hip", 100.0, 2))},
                              {"series", kinelab::Data(sample_series("ankle", 50.0, 0))}},
                             ctx);
-  EXPECT_EQ(ctx.artifacts(), (std::vector<std::string>{"out/series.csv", "out/series.json", "out/series_2.csv",
+  EXPECT_EQ(kinelab::test::artifact_names(ctx), (std::vector<std::string>{"out/series.csv", "out/series.json", "out/series_2.csv",
                                                        "out/series_2.json"}));
   EXPECT_EQ(kinelab::test::read_file(dir / "out/series.csv"),
             "frame,time_s,knee,hip\n0,0,1.5,\n1,0.01,,\n2,0.02,-2.25,1.5\n3,0.03,,\n4,0.04,,-2.25\n");
@@ -113,17 +111,17 @@ TEST(ExportCsv, SeriesGoToOneFilePerTimeBaseWithJsonUnits) {
 
 TEST(ExportCsv, Refusals) {
   kinelab::test::TempDir dir;
-  TestContext ctx(dir.path());
-  LoadedPlugin exporter("export_csv");
+  TestContext ctx(dir.path(), 2);
+  const auto exporter = kinelab::test::stock_plugin("export_csv");
   try {
-    kinelab::test::run_plugin(exporter, {}, {}, ctx);
+    exporter.run({}, {}, ctx);
     FAIL() << "nothing to write accepted";
   } catch (const kinelab::DataError& e) {
     EXPECT_STREQ(e.what(), "export.csv received nothing to write; list a stage that gives Points3D, Series or "
                            "Events under `inputs:`");
   }
   try {
-    kinelab::test::run_plugin(exporter, {},
+    exporter.run({},
                               {{"series", kinelab::Data(sample_series("knee", 100.0, 0))},
                                {"series", kinelab::Data(sample_series("knee", 100.0, 0))}},
                               ctx);
@@ -138,17 +136,17 @@ TEST(ExportCsv, Refusals) {
 TEST(InputPoints3d, NeedsFpsWithoutTimeColumn) {
   kinelab::test::TempDir dir;
   kinelab::test::write_file(dir / "p.csv", "frame,a_X,a_Y,a_Z\n0,1,2,3\n");
-  TestContext ctx(dir.path());
-  LoadedPlugin reader("input_points3d");
+  TestContext ctx(dir.path(), 2);
+  const auto reader = kinelab::test::stock_plugin("input_points3d");
   try {
-    kinelab::test::run_plugin(reader, {{"file", (dir / "p.csv").string()}}, {}, ctx);
+    reader.run({{"file", (dir / "p.csv").string()}}, {}, ctx);
     FAIL() << "no fps accepted";
   } catch (const kinelab::DataError& e) {
     EXPECT_EQ(std::string(e.what()), (dir / "p.csv").string() + ": the file has no time_s column; set `fps` to the frame rate");
   }
-  const auto out = kinelab::test::run_plugin(reader, {{"file", (dir / "p.csv").string()}, {"fps", 200}, {"units", "mm"}},
+  const auto out = reader.run({{"file", (dir / "p.csv").string()}, {"fps", 200}, {"units", "mm"}},
                                              {}, ctx);
-  const auto p = kinelab::test::outputs_of<Points3D>(out, "points").at(0);
+  const auto p = out.all<Points3D>("points").at(0);
   EXPECT_EQ(p->fps, 200.0);
   EXPECT_DOUBLE_EQ(p->at(0, 0).y(), 0.002);
 }
@@ -161,12 +159,12 @@ namespace {
 // of the exact value) and residuals with 4; events go to events.csv in time order.
 TEST(ExportCsv, DecimalsAndEvents) {
   kinelab::test::TempDir dir;
-  TestContext ctx(dir.path());
+  TestContext ctx(dir.path(), 2);
   const auto points = sample_points(100.0);
   auto events = std::make_shared<kinelab::EventList>();
   events->events = {{"touchdown", 0.9, "right_toe, low"}, {"takeoff", 0.3, "left_toe"}};
-  LoadedPlugin exporter("export_csv");
-  kinelab::test::run_plugin(exporter, {{"decimals", kinelab::Value(6)}},
+  const auto exporter = kinelab::test::stock_plugin("export_csv");
+  exporter.run({{"decimals", kinelab::Value(6)}},
                             {{"points", kinelab::Data(points)},
                              {"events", kinelab::Data(std::shared_ptr<const kinelab::EventList>(events))}},
                             ctx);

@@ -8,14 +8,13 @@
 #include <kinelab/io/csv_table.hpp>
 #include <kinelab/io/csv_writer.hpp>
 
-#include "plugin_harness.hpp"
+#include "io_fixture.hpp"
 #include "support/test_support.hpp"
 
 namespace {
 
 using kinelab::Points3D;
-using kinelab::test::LoadedPlugin;
-using kinelab::test::TestContext;
+using kinelab::testing::TestContext;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
@@ -48,10 +47,10 @@ void erase(Points3D& p, Eigen::Index l, Eigen::Index first, Eigen::Index count) 
 }
 
 std::shared_ptr<const Points3D> fill(const std::shared_ptr<const Points3D>& in, std::int64_t max_gap, TestContext& ctx) {
-  LoadedPlugin plugin("fill_spline");
-  const auto out = kinelab::test::run_plugin(plugin, {{"max_gap", kinelab::Value(max_gap)}},
+  const auto plugin = kinelab::test::stock_plugin("fill_spline");
+  const auto out = plugin.run({{"max_gap", kinelab::Value(max_gap)}},
                                              {{"points", kinelab::Data(in)}}, ctx);
-  return kinelab::test::outputs_of<Points3D>(out, "points").at(0);
+  return out.all<Points3D>("points").at(0);
 }
 
 TEST(FillSpline, FillsGapsUpToMaxGapOnly) {
@@ -63,7 +62,7 @@ TEST(FillSpline, FillsGapsUpToMaxGapOnly) {
   erase(p, 0, 95, 5);   // trailing: never filled
   const auto in = std::make_shared<const Points3D>(p);
   kinelab::test::TempDir dir;
-  TestContext ctx(dir.path());
+  TestContext ctx(dir.path(), 2);
   const auto out = fill(in, 10, ctx);
   for (Eigen::Index f = 0; f < 100; ++f) {
     const bool measured = in->has(f, 0);
@@ -85,7 +84,7 @@ TEST(FillSpline, FillsGapsUpToMaxGapOnly) {
   EXPECT_FALSE(in->has(21, 0));  // the input object is not modified
   for (Eigen::Index f = 0; f < 100; ++f) EXPECT_EQ(out->at(f, 1), in->at(f, 1));  // no gaps: unchanged
   bool logged = false;
-  for (const auto& line : ctx.lines())
+  for (const auto& line : kinelab::test::log_text(ctx))
     logged = logged || line == "info: filled 13 samples in 2 gaps of at most 10 frames; 1 longer gaps left missing";
   EXPECT_TRUE(logged);
 }
@@ -99,7 +98,7 @@ TEST(FillSpline, FilledValuesEqualScipyNaturalSpline) {
   erase(p, 1, 30, 10);
   const auto in = std::make_shared<const Points3D>(p);
   kinelab::test::TempDir dir;
-  TestContext ctx(dir.path());
+  TestContext ctx(dir.path(), 2);
   const auto out = fill(in, 5, ctx);
   std::string knots = "t,y\n", query = "x\n";
   for (Eigen::Index f = 0; f < 30; ++f) {
@@ -138,7 +137,7 @@ TEST(FillSpline, PartlyMissingPointIsMissingAndSingleSamplesAreKept) {
   p.at(5, 1) = Eigen::Vector3d(1, 2, 3);  // a lone sample between two long gaps
   const auto in = std::make_shared<const Points3D>(p);
   kinelab::test::TempDir dir;
-  TestContext ctx(dir.path());
+  TestContext ctx(dir.path(), 2);
   const auto out = fill(in, 3, ctx);
   EXPECT_LT((out->at(3, 0) - line_at(3.0)).cwiseAbs().maxCoeff(), 1e-13);
   EXPECT_EQ(out->at(5, 1), Eigen::Vector3d(1, 2, 3));

@@ -2,23 +2,22 @@
 // threshold, and malformed headers.
 #include <gtest/gtest.h>
 
-#include "plugin_harness.hpp"
+#include "io_fixture.hpp"
 #include "support/test_support.hpp"
 
 namespace {
 
 using kinelab::test::io_data;
-using kinelab::test::LoadedPlugin;
-using kinelab::test::TestContext;
+using kinelab::testing::TestContext;
 
 std::shared_ptr<const kinelab::Points2D> read(std::map<std::string, kinelab::Value> params) {
   kinelab::test::TempDir dir;
-  TestContext ctx(dir.path());
-  LoadedPlugin plugin("input_deeplabcut");
+  TestContext ctx(dir.path(), 2);
+  const auto plugin = kinelab::test::stock_plugin("input_deeplabcut");
   if (!params.count("file")) params["file"] = io_data("deeplabcut_single.csv").string();
   params.emplace("camera", "front");
   params.emplace("fps", 120);
-  const auto points = kinelab::test::outputs_of<kinelab::Points2D>(kinelab::test::run_plugin(plugin, params, {}, ctx), "points");
+  const auto points = plugin.run(params, {}, ctx).all<kinelab::Points2D>("points");
   if (points.size() != 1) throw std::runtime_error("expected one Points2D");
   return points.front();
 }

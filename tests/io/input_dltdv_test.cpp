@@ -3,21 +3,20 @@
 
 #include <gtest/gtest.h>
 
-#include "plugin_harness.hpp"
+#include "io_fixture.hpp"
 #include "support/test_support.hpp"
 
 namespace {
 
 using kinelab::test::io_data;
-using kinelab::test::LoadedPlugin;
-using kinelab::test::TestContext;
+using kinelab::testing::TestContext;
 
 std::vector<std::shared_ptr<const kinelab::Points2D>> read(std::map<std::string, kinelab::Value> params) {
   kinelab::test::TempDir dir;
-  TestContext ctx(dir.path());
-  LoadedPlugin plugin("input_dltdv");
+  TestContext ctx(dir.path(), 2);
+  const auto plugin = kinelab::test::stock_plugin("input_dltdv");
   if (!params.count("file")) params["file"] = io_data("dltdv_xypts.csv").string();
-  return kinelab::test::outputs_of<kinelab::Points2D>(kinelab::test::run_plugin(plugin, params, {}, ctx), "points");
+  return plugin.run(params, {}, ctx).all<kinelab::Points2D>("points");
 }
 
 kinelab::Value list(std::vector<std::string> names) {
@@ -119,7 +118,7 @@ TEST(InputDltdv, RefusesMalformedFilesAndNameCounts) {
 }
 
 TEST(InputDltdv, RefusesBadParameters) {
-  LoadedPlugin plugin("input_dltdv");
+  const auto plugin = kinelab::test::stock_plugin("input_dltdv");
   try {
     plugin.create({{"file", "x.csv"}, {"fps", 100}, {"origin", "bottom-left"}});
     FAIL() << "bottom-left without image_height accepted";

@@ -4,26 +4,25 @@
 
 #include <gtest/gtest.h>
 
-#include "plugin_harness.hpp"
+#include "io_fixture.hpp"
 #include "support/test_support.hpp"
 
 namespace {
 
 using kinelab::test::io_data;
-using kinelab::test::LoadedPlugin;
-using kinelab::test::TestContext;
+using kinelab::testing::TestContext;
 
 std::shared_ptr<const kinelab::Points2D> read(const std::map<std::string, kinelab::Value>& params, TestContext& ctx) {
-  LoadedPlugin plugin("input_points2d");
-  const auto out = kinelab::test::run_plugin(plugin, params, {}, ctx);
-  const auto points = kinelab::test::outputs_of<kinelab::Points2D>(out, "points");
+  const auto plugin = kinelab::test::stock_plugin("input_points2d");
+  const auto out = plugin.run(params, {}, ctx);
+  const auto points = out.all<kinelab::Points2D>("points");
   if (points.size() != 1) throw std::runtime_error("expected one Points2D");
   return points.front();
 }
 
 TEST(InputPoints2d, ReadsLandmarksFramesAndMissingCells) {
   kinelab::test::TempDir dir;
-  TestContext ctx(dir.path());
+  TestContext ctx(dir.path(), 2);
   const auto p = read({{"file", io_data("points2d_top_left.csv").string()}, {"camera", "left"}, {"fps", 100}}, ctx);
   EXPECT_EQ(p->camera, "left");
   EXPECT_EQ(p->landmarks, (std::vector<std::string>{"head", "right_knee"}));
@@ -43,7 +42,7 @@ TEST(InputPoints2d, ReadsLandmarksFramesAndMissingCells) {
   EXPECT_EQ(p->v(3, 1), 402.5);
   EXPECT_EQ(p->image_height_px, 0);
   bool warned = false;
-  for (const auto& line : ctx.lines())
+  for (const auto& line : kinelab::test::log_text(ctx))
     warned = warned || line.find("warn: " + io_data("points2d_top_left.csv").string() +
                                  ":4: 1 point(s) have only one of x, y") == 0;
   EXPECT_TRUE(warned);
@@ -58,7 +57,7 @@ TEST(InputPoints2d, EveryFramePresentStillMarksMissingCells) {
                             "0,1,2,,\n"
                             "1,NaN,4,5,6\n"
                             "2,7,8,9,10\n");
-  TestContext ctx(dir.path());
+  TestContext ctx(dir.path(), 2);
   const auto p = read({{"file", (dir / "dense.csv").string()}, {"camera", "c"}, {"fps", 50}}, ctx);
   ASSERT_EQ(p->frames(), 3);
   EXPECT_TRUE(p->has(0, 0));
@@ -67,7 +66,7 @@ TEST(InputPoints2d, EveryFramePresentStillMarksMissingCells) {
   EXPECT_EQ(p->u(1, 1), 5.0);
   EXPECT_EQ(p->v(2, 1), 10.0);
   bool counted = false;
-  for (const auto& line : ctx.lines())
+  for (const auto& line : kinelab::test::log_text(ctx))
     counted = counted || line.find("camera 'c': 2 landmarks, 3 frames from 0, 4 digitized points") != std::string::npos;
   EXPECT_TRUE(counted);
 }
@@ -85,7 +84,7 @@ TEST(InputPoints2d, LongFilesReportTheFirstHalfMissingPoint) {
   EXPECT_FALSE(p->has(15000, 0));
   EXPECT_TRUE(p->has(14999, 0));
   bool warned = false;
-  for (const auto& line : ctx.lines())
+  for (const auto& line : kinelab::test::log_text(ctx))
     warned = warned || line.find("warn: " + (dir / "long.csv").string() + ":15002: 2 point(s) have only one of x, y") == 0;
   EXPECT_TRUE(warned);
 }
@@ -94,7 +93,7 @@ TEST(InputPoints2d, BottomLeftOriginFlipsAboutTheMiddleRow) {
   // Height 480: rows 0..479. The bottom row (v_file 0) is row 479 from the top, the top
   // row (v_file 479) is row 0, and the middle 239.5 stays in place: v = 479 - v_file.
   kinelab::test::TempDir dir;
-  TestContext ctx(dir.path());
+  TestContext ctx(dir.path(), 2);
   const auto p = read({{"file", io_data("points2d_bottom_left.csv").string()},
                        {"camera", "side"},
                        {"fps", 50},
@@ -113,7 +112,7 @@ TEST(InputPoints2d, BottomLeftOriginFlipsAboutTheMiddleRow) {
 std::string data_error(const std::string& text) {
   kinelab::test::TempDir dir;
   kinelab::test::write_file(dir / "c.csv", text);
-  TestContext ctx(dir.path());
+  TestContext ctx(dir.path(), 2);
   try {
     read({{"file", (dir / "c.csv").string()}, {"camera", "c"}, {"fps", 60}}, ctx);
   } catch (const kinelab::DataError& e) {
@@ -146,7 +145,7 @@ TEST(InputPoints2d, RefusesMalformedFiles) {
 }
 
 TEST(InputPoints2d, RefusesBadParameters) {
-  LoadedPlugin plugin("input_points2d");
+  const auto plugin = kinelab::test::stock_plugin("input_points2d");
   try {
     plugin.create({{"file", "x.csv"}, {"camera", "c"}, {"fps", 60}, {"origin", "bottom-left"}});
     FAIL() << "bottom-left without image_height accepted";

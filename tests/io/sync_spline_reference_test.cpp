@@ -15,7 +15,7 @@
 
 #include <kinelab/math/cubic_spline.hpp>
 
-#include "plugin_harness.hpp"
+#include "io_fixture.hpp"
 #include "support/test_support.hpp"
 
 namespace {
@@ -116,14 +116,12 @@ TEST(SyncSpline, EqualsTheDocumentedRulesBitForBit) {
   const kinelab::Value::Map sync{{"a", kinelab::Value(7.0)}, {"b", kinelab::Value(3.37)}};
   for (unsigned threads : {1u, 3u}) {
     kinelab::test::TempDir dir;
-    kinelab::test::TestContext ctx(dir.path(), threads);
-    kinelab::test::LoadedPlugin plugin("sync_spline");
+    kinelab::testing::TestContext ctx(dir.path(), threads);
+    const auto plugin = kinelab::test::stock_plugin("sync_spline");
     std::vector<std::pair<std::string, kinelab::Data>> inputs{
         {"points", kinelab::Data(std::make_shared<const Points2D>(a))},
         {"points", kinelab::Data(std::make_shared<const Points2D>(b))}};
-    const auto out = kinelab::test::outputs_of<Points2D>(
-        kinelab::test::run_plugin(plugin, {{"sync_frames", sync}, {"rate", 90.0}, {"max_gap", 5}}, inputs, ctx),
-        "points");
+    const auto out = plugin.run({{"sync_frames", sync}, {"rate", 90.0}, {"max_gap", 5}}, inputs, ctx).all<Points2D>("points");
     ASSERT_EQ(out.size(), 2u);
     std::int64_t values = 0;
     for (std::size_t c = 0; c < 2; ++c) {

@@ -10,14 +10,13 @@
 #include <kinelab/io/csv_table.hpp>
 #include <kinelab/io/csv_writer.hpp>
 
-#include "plugin_harness.hpp"
+#include "io_fixture.hpp"
 #include "support/test_support.hpp"
 
 namespace {
 
 using kinelab::Points2D;
-using kinelab::test::LoadedPlugin;
-using kinelab::test::TestContext;
+using kinelab::testing::TestContext;
 
 // Landmark "a" moves on a straight line in time: u = 320 + 40 t, v = 240 - 25 t, t in s
 // after the sync event. A natural spline reproduces a line exactly, so every resampled
@@ -57,11 +56,10 @@ kinelab::Value::Map sync_map(double left, double right) {
 
 std::vector<std::shared_ptr<const Points2D>> run_sync(std::map<std::string, kinelab::Value> params,
                                                       const std::vector<Points2D>& cams, TestContext& ctx) {
-  LoadedPlugin plugin("sync_spline");
+  const auto plugin = kinelab::test::stock_plugin("sync_spline");
   std::vector<std::pair<std::string, kinelab::Data>> inputs;
   for (const auto& c : cams) inputs.emplace_back("points", kinelab::Data(std::make_shared<const Points2D>(c)));
-  return kinelab::test::outputs_of<Points2D>(kinelab::test::run_plugin(plugin, std::move(params), inputs, ctx),
-                                             "points");
+  return plugin.run(std::move(params), inputs, ctx).all<Points2D>("points");
 }
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
@@ -74,7 +72,7 @@ TEST(SyncSpline, TwoRatesOneTimeBase) {
   erase(right, 0, 60, 15);   // frames 63..77: 15 missing > max_gap 10, stays missing
   erase(right, 0, 100, 5);   // frames 103..107: 5 missing <= 10, bridged
   kinelab::test::TempDir dir;
-  TestContext ctx(dir.path());
+  TestContext ctx(dir.path(), 2);
   const auto out = run_sync({{"sync_frames", sync_map(50, 23)}}, {left, right}, ctx);
   ASSERT_EQ(out.size(), 2u);
   const Points2D& l = *out[0];
@@ -131,7 +129,7 @@ TEST(SyncSpline, ResamplingEqualsScipyNaturalSpline) {
   Points2D left = camera("left", 100.0, 0, 300, 50.0);
   Points2D right = camera("right", 60.0, 3, 180, 23.0);
   kinelab::test::TempDir dir;
-  TestContext ctx(dir.path());
+  TestContext ctx(dir.path(), 2);
   const auto out = run_sync({{"sync_frames", sync_map(50, 23)}}, {left, right}, ctx);
   const Points2D& r = *out[1];
   std::string knots = "t,y\n", query = "x\n";
@@ -180,7 +178,7 @@ TEST(SyncSpline, RateMaxGapAndFractionalSyncFrames) {
   Points2D right = camera("right", 60.0, 3, 180, 23.25);  // the event between frames 23 and 24
   erase(right, 0, 60, 15);
   kinelab::test::TempDir dir;
-  TestContext ctx(dir.path());
+  TestContext ctx(dir.path(), 2);
   const auto out =
       run_sync({{"sync_frames", sync_map(50, 23.25)}, {"rate", 50.0}, {"max_gap", 15}}, {left, right}, ctx);
   const Points2D& r = *out[1];
@@ -198,7 +196,7 @@ TEST(SyncSpline, RateMaxGapAndFractionalSyncFrames) {
 
 std::string data_error(std::map<std::string, kinelab::Value> params, const std::vector<Points2D>& cams) {
   kinelab::test::TempDir dir;
-  TestContext ctx(dir.path());
+  TestContext ctx(dir.path(), 2);
   try {
     run_sync(std::move(params), cams, ctx);
   } catch (const kinelab::DataError& e) {
@@ -220,7 +218,7 @@ TEST(SyncSpline, Refusals) {
             "two inputs are both camera 'left'; every camera must have its own name");
   EXPECT_EQ(data_error({{"sync_frames", sync_map(5, 5)}}, {}),
             "sync.spline received no Points2D; list the input stages under `inputs:`");
-  LoadedPlugin plugin("sync_spline");
+  const auto plugin = kinelab::test::stock_plugin("sync_spline");
   try {
     plugin.create({{"sync_frames", kinelab::Value(kinelab::Value::Map{})}});
     FAIL() << "empty sync_frames accepted";
@@ -235,11 +233,11 @@ TEST(SyncSpline, WarnsWhenSpansDoNotOverlap) {
   const Points2D left = camera("left", 100.0, 0, 30, 0.0);      // 0 .. 0.29 s
   const Points2D right = camera("right", 100.0, 0, 30, -100.0);  // 1.0 .. 1.29 s
   kinelab::test::TempDir dir;
-  TestContext ctx(dir.path());
+  TestContext ctx(dir.path(), 2);
   const auto out = run_sync({{"sync_frames", sync_map(0, -100)}}, {left, right}, ctx);
   EXPECT_EQ(out[0]->frames(), 130);
   bool warned = false;
-  for (const auto& line : ctx.lines()) warned = warned || line.rfind("warn: the cameras' recorded spans do not overlap", 0) == 0;
+  for (const auto& line : kinelab::test::log_text(ctx)) warned = warned || line.rfind("warn: the cameras' recorded spans do not overlap", 0) == 0;
   EXPECT_TRUE(warned);
 }
 

@@ -4,16 +4,18 @@
 #include <numbers>
 
 #include <kinelab/kinelab.hpp>
+#include <kinelab/math/angle_frames.hpp>
 #include <kinelab/math/angle_series.hpp>
 #include <kinelab/math/euler.hpp>
 #include <kinelab/math/landmark_vector.hpp>
+#include <kinelab/math/series_columns.hpp>
+#include <kinelab/math/units.hpp>
 
 #include "segment_euler.hpp"
 
 namespace {
 
 namespace km = kinelab::math;
-constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
 struct EulerConfig {
   km::LandmarkPair segment;   // [proximal, distal]
@@ -68,24 +70,24 @@ class EulerStage final : public kinelab::Stage {
     for (int k = 0; k < 3; ++k)
       km::append_series(*out, {c_.name + "_" + suffix[static_cast<std::size_t>(k)], "deg",
                                "Euler angle " + meaning[static_cast<std::size_t>(k)] + range},
-                        r.angles_rad.col(k) * kDegPerRad);
+                        r.angles_rad.col(k) * kinelab::kRadToDeg);
     const std::array<std::string, 3> axis{"x", "y", "z"};
     for (int k = 0; k < 3; ++k)
       km::append_series(*out, {c_.name + "_w" + axis[static_cast<std::size_t>(k)], "deg/s",
                                "angular velocity about the segment's " + axis[static_cast<std::size_t>(k)] +
                                    " axis from the Euler-angle rates (eq. 18)"},
-                        r.omega_euler_rad_s.col(k) * kDegPerRad);
+                        r.omega_euler_rad_s.col(k) * kinelab::kRadToDeg);
     for (int k = 0; k < 3; ++k)
       km::append_series(*out, {c_.name + "_w" + axis[static_cast<std::size_t>(k)] + "_r", "deg/s",
                                "angular velocity about the segment's " + axis[static_cast<std::size_t>(k)] +
                                    " axis from the rotation matrices (R^T dR/dt)"},
-                        r.omega_matrix_rad_s.col(k) * kDegPerRad);
+                        r.omega_matrix_rad_s.col(k) * kinelab::kRadToDeg);
     const std::array<std::string, 3> lab{"X", "Y", "Z"};
     for (int k = 0; k < 3; ++k)
       km::append_series(*out, {c_.name + "_origin_" + lab[static_cast<std::size_t>(k)], "m",
                                "segment frame origin (mass centre), lab " + lab[static_cast<std::size_t>(k)]},
                         r.origin_m.col(k));
-    km::append_series(*out, {c_.name + "_flag", "1", km::kFlagDescription}, km::flag_column(r.status));
+    km::append_flag_series(*out, c_.name, r.status);
     kinelab::Outputs outputs;
     outputs.add("series", std::shared_ptr<const kinelab::SeriesSet>(std::move(out)));
     return outputs;

@@ -5,9 +5,12 @@
 #include <numbers>
 
 #include <kinelab/kinelab.hpp>
+#include <kinelab/math/angle_frames.hpp>
 #include <kinelab/math/angle_series.hpp>
 #include <kinelab/math/joint_coordinate_system.hpp>
 #include <kinelab/math/landmark_vector.hpp>
+#include <kinelab/math/series_columns.hpp>
+#include <kinelab/math/units.hpp>
 
 #include "joint_frames.hpp"
 
@@ -16,7 +19,6 @@ namespace {
 namespace km = kinelab::math;
 using kinelab_joint_angles::Joint;
 using kinelab_joint_angles::Side;
-constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
 struct JointConfig {
   Joint joint = Joint::invalid;
@@ -95,19 +97,19 @@ class JointAnglesStage final : public kinelab::Stage {
                       {c_.name + "_flexion", "deg",
                        side + " " + joint + " flexion (+) / extension (-), about the " +
                            (knee ? std::string("femur's") : std::string("pelvis's")) + " medio-lateral axis"},
-                      angles.col(0) * kDegPerRad);
+                      angles.col(0) * kinelab::kRadToDeg);
     km::append_series(*out,
                       {c_.name + "_adduction", "deg",
                        side + " " + joint + " adduction (+) / abduction (-), about the floating axis" +
                            (knee && !condyles ? std::string(" (0 by construction without knee condyles)")
                                               : std::string())},
-                      angles.col(1) * kDegPerRad);
+                      angles.col(1) * kinelab::kRadToDeg);
     km::append_series(*out,
                       {c_.name + "_rotation", "deg",
                        side + " " + joint + " internal (+) / external (-) rotation, about the " +
                            (knee ? std::string("tibia's") : std::string("femur's")) + " long axis"},
-                      angles.col(2) * kDegPerRad);
-    km::append_series(*out, {c_.name + "_flag", "1", km::kFlagDescription}, km::flag_column(status));
+                      angles.col(2) * kinelab::kRadToDeg);
+    km::append_flag_series(*out, c_.name, status);
     kinelab::Outputs outputs;
     outputs.add("series", std::shared_ptr<const kinelab::SeriesSet>(std::move(out)));
     return outputs;

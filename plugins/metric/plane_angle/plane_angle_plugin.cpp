@@ -1,19 +1,18 @@
 // metric.plane_angle: a segment's angle projected on a fixed lab plane against a lab axis
 // (paper section 5: 静止座標系の各平面に投影したときの指定された軸となす角), -180..180 deg.
 #include <cmath>
-#include <limits>
 #include <numbers>
 
 #include <kinelab/kinelab.hpp>
-#include <kinelab/math/angle_series.hpp>
+#include <kinelab/math/angle_frames.hpp>
 #include <kinelab/math/landmark_vector.hpp>
 #include <kinelab/math/rotation.hpp>
+#include <kinelab/math/series_columns.hpp>
 #include <kinelab/math/vector_angles.hpp>
 
 namespace {
 
 namespace km = kinelab::math;
-constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
 class PlaneAngleStage final : public kinelab::Stage {
  public:
@@ -25,46 +24,25 @@ class PlaneAngleStage final : public kinelab::Stage {
   kinelab::Outputs run(const kinelab::Inputs& inputs, kinelab::StageContext& ctx) override {
     auto points = inputs.one<kinelab::Points3D>("points");
     const auto col = km::landmark_columns(*points, {segment_.from, segment_.to});
-    const Eigen::Index n = points->frames();
-    Eigen::VectorXd angle_deg = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::quiet_NaN());
-    std::vector<km::SampleStatus> status(static_cast<std::size_t>(n), km::SampleStatus::missing);
-    Eigen::Index present = 0, undefined = 0;
-    for (Eigen::Index f = 0; f < n; ++f) {
-      const Eigen::Vector3d s = km::pair_vector(*points, col[0], col[1], f);
-      if (!s.allFinite()) continue;
-      ++present;
-      const auto angle = km::plane_angle_rad(s, plane_, reference_);
-      if (!angle) {
-        ++undefined;
-        continue;
-      }
-      angle_deg[f] = *angle * kDegPerRad;
-      status[static_cast<std::size_t>(f)] = km::SampleStatus::measured;
-    }
-    const std::string what = "plane angle '" + name_ + "'";
-    if (present == 0)
-      throw kinelab::DataError(what + ": no frame has both landmarks of " + segment_.label);
-    if (undefined == present)
-      throw kinelab::DataError(what + ": " + segment_.label +
-                               " has zero length or is perpendicular to plane " + std::string(km::to_string(plane_)) +
-                               " in every frame where its landmarks are present; the angle is undefined");
-    const std::string summary = km::summarize_status(status, points->first_frame);
-    if (!summary.empty())
-      ctx.log().warn(what + ": " + summary +
-                     (undefined ? " (" + std::to_string(undefined) + " of them undefined: zero length or "
-                                                                     "perpendicular to the plane)"
-                                : std::string()));
-    ctx.log().info(what + " of " + segment_.label + " in plane " + std::string(km::to_string(plane_)) +
-                   " against " + axis_label_ + " over " + std::to_string(n) + " frames");
-
     auto out = std::make_shared<kinelab::SeriesSet>(km::series_on_time_base(*points));
     const std::string plane(km::to_string(plane_));
-    km::append_series(*out,
-                      {name_, "deg",
-                       "angle of " + segment_.label + " projected on plane " + plane + " against " + axis_label_ +
-                           ", -180..180, positive from " + plane.substr(0, 1) + " towards " + plane.substr(1, 1)},
-                      angle_deg);
-    km::append_series(*out, {name_ + "_flag", "1", km::kFlagDescription}, km::flag_column(status));
+    const km::AngleMessages messages{
+        .what = "plane angle '" + name_ + "'",
+        .no_data = "no frame has both landmarks of " + segment_.label,
+        .all_undefined = segment_.label + " has zero length or is perpendicular to plane " + plane +
+                         " in every frame where its landmarks are present; the angle is undefined",
+        .undefined_note = "zero length or perpendicular to the plane",
+        .info = " of " + segment_.label + " in plane " + plane + " against " + axis_label_ + " over " +
+                std::to_string(points->frames()) + " frames"};
+    km::append_angle_series(*out,
+                            {name_, "deg",
+                             "angle of " + segment_.label + " projected on plane " + plane + " against " + axis_label_ +
+                                 ", -180..180, positive from " + plane.substr(0, 1) + " towards " + plane.substr(1, 1)},
+                            messages, ctx.log(), [&](Eigen::Index f) -> km::FrameAngle {
+                              const Eigen::Vector3d s = km::pair_vector(*points, col[0], col[1], f);
+                              if (!s.allFinite()) return km::FrameAngle::no_data();
+                              return km::plane_angle_rad(s, plane_, reference_);
+                            });
     kinelab::Outputs outputs;
     outputs.add("series", std::shared_ptr<const kinelab::SeriesSet>(std::move(out)));
     return outputs;

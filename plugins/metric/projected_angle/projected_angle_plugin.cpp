@@ -1,11 +1,9 @@
-// metric.projected_angle: the angle of b against a seen along view, -180..180 deg (eqs 21–27).
-#include <cmath>
-#include <limits>
-#include <numbers>
-
+// metric.projected_angle: the angle of b against a seen from view (the paper's r3), -180..180 deg
+// (eqs 21–27).
 #include <kinelab/kinelab.hpp>
-#include <kinelab/math/angle_series.hpp>
+#include <kinelab/math/angle_frames.hpp>
 #include <kinelab/math/landmark_vector.hpp>
+#include <kinelab/math/series_columns.hpp>
 #include <kinelab/math/vector_angles.hpp>
 
 #include "view_direction.hpp"
@@ -14,7 +12,6 @@ namespace {
 
 namespace km = kinelab::math;
 using kinelab_projected_angle::ViewDirection;
-constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
 class ProjectedAngleStage final : public kinelab::Stage {
  public:
@@ -29,46 +26,27 @@ class ProjectedAngleStage final : public kinelab::Stage {
       names.push_back(view_.pair->to);
     }
     const auto col = km::landmark_columns(*points, names);
-    const Eigen::Index n = points->frames();
-    Eigen::VectorXd angle_deg = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::quiet_NaN());
-    std::vector<km::SampleStatus> status(static_cast<std::size_t>(n), km::SampleStatus::missing);
-    Eigen::Index present = 0, undefined = 0;
-    for (Eigen::Index f = 0; f < n; ++f) {
-      const Eigen::Vector3d a = km::pair_vector(*points, col[0], col[1], f);
-      const Eigen::Vector3d b = km::pair_vector(*points, col[2], col[3], f);
-      const Eigen::Vector3d view = view_.fixed ? *view_.fixed : km::pair_vector(*points, col[4], col[5], f);
-      if (!a.allFinite() || !b.allFinite() || !view.allFinite()) continue;
-      ++present;
-      const auto angle = km::projected_angle_rad(a, b, view);  // eqs 21–27
-      if (!angle) {
-        ++undefined;
-        continue;
-      }
-      angle_deg[f] = *angle * kDegPerRad;
-      status[static_cast<std::size_t>(f)] = km::SampleStatus::measured;
-    }
-    const std::string what = "projected angle '" + name_ + "'";
-    if (present == 0)
-      throw kinelab::DataError(what + ": no frame has all the landmarks of a = " + a_.label + ", b = " + b_.label +
-                               " and view = " + view_.label);
-    if (undefined == present)
-      throw kinelab::DataError(what + ": undefined in every frame (a zero vector, or a = " + a_.label + " or b = " +
-                               b_.label + " parallel to view = " + view_.label + ")");
-    const std::string summary = km::summarize_status(status, points->first_frame);
-    if (!summary.empty())
-      ctx.log().warn(what + ": " + summary + (undefined ? " (" + std::to_string(undefined) +
-                                                              " of them undefined: a zero vector or a or b along view)"
-                                                        : std::string()));
-    ctx.log().info(what + " of " + b_.label + " against " + a_.label + " seen along " + view_.label + " over " +
-                   std::to_string(n) + " frames");
-
     auto out = std::make_shared<kinelab::SeriesSet>(km::series_on_time_base(*points));
-    km::append_series(*out,
-                      {name_, "deg",
-                       "angle of " + b_.label + " against " + a_.label + " seen along " + view_.label +
-                           ", -180..180, counter-clockwise about the view positive"},
-                      angle_deg);
-    km::append_series(*out, {name_ + "_flag", "1", km::kFlagDescription}, km::flag_column(status));
+    const km::AngleMessages messages{
+        .what = "projected angle '" + name_ + "'",
+        .no_data = "no frame has all the landmarks of a = " + a_.label + ", b = " + b_.label + " and view = " + view_.label,
+        .all_undefined = "undefined in every frame (a zero vector, or a = " + a_.label + " or b = " + b_.label +
+                         " parallel to view = " + view_.label + ")",
+        .undefined_note = "a zero vector or a or b along view",
+        .info = " of " + b_.label + " against " + a_.label + " seen from " + view_.label + " over " +
+                std::to_string(points->frames()) + " frames"};
+    km::append_angle_series(*out,
+                            {name_, "deg",
+                             "angle of " + b_.label + " against " + a_.label + " seen from " + view_.label +
+                                 ", -180..180, counter-clockwise positive as seen from the view"},
+                            messages, ctx.log(), [&](Eigen::Index f) -> km::FrameAngle {
+                              const Eigen::Vector3d a = km::pair_vector(*points, col[0], col[1], f);
+                              const Eigen::Vector3d b = km::pair_vector(*points, col[2], col[3], f);
+                              const Eigen::Vector3d view =
+                                  view_.fixed ? *view_.fixed : km::pair_vector(*points, col[4], col[5], f);
+                              if (!a.allFinite() || !b.allFinite() || !view.allFinite()) return km::FrameAngle::no_data();
+                              return km::projected_angle_rad(a, b, view);  // eqs 21–27
+                            });
     kinelab::Outputs outputs;
     outputs.add("series", std::shared_ptr<const kinelab::SeriesSet>(std::move(out)));
     return outputs;
@@ -87,10 +65,13 @@ class ProjectedAnglePlugin final : public kinelab::Plugin {
         .name = "metric.projected_angle",
         .kind = kinelab::PluginKind::metric,
         .version = "1.0.0",
-        .summary = "Angle of b against a seen along a view direction, -180..180 deg (paper eqs 21-27)",
-        .doc = "Both vectors are projected on the plane perpendicular to `view` and the angle from `a`'s "
-               "projection to `b`'s is measured, positive counter-clockwise about `view` by the right-hand rule "
-               "(counter-clockwise as seen looking back along `view` from its tip), -180..180 deg. `a` and `b` "
+        .summary = "Angle of b against a seen from a view direction, -180..180 deg (paper eqs 21-27)",
+        .doc = "The angle of `b` against `a` seen from `view` (the paper's r2 against r1 seen from r3, eqs 21-27): "
+               "both vectors are projected on the plane perpendicular to `view` and the angle from `a`'s "
+               "projection to `b`'s is measured, -180..180 deg, positive when it turns counter-clockwise as "
+               "seen by an eye at the tip of `view` looking back towards its start (the right-hand rule about "
+               "`view`; looking the other way, along `view`, the positive sense appears clockwise). Example: "
+               "a = +X, b = +Y, view = Z gives +90, view = -Z gives -90. `a` and `b` "
                "are segment names (proximal to distal) or landmark pairs `[from, to]`; `view` is a lab axis "
                "`X`, `Y`, `Z` (or `-X`, `-Y`, `-Z`), a fixed vector `[x, y, z]`, a landmark pair or a segment "
                "name. Outputs `<name>` (deg) and `<name>_flag` (0 measured, 2 no value: a landmark missing, a "
@@ -101,8 +82,10 @@ class ProjectedAnglePlugin final : public kinelab::Plugin {
                        .required(),
                    kinelab::ParamSpec::any("b", "Measured vector: a segment name or a landmark pair [from, to]")
                        .required(),
-                   kinelab::ParamSpec::any("view", "Direction looked along: X, Y, Z, -X, -Y, -Z, [x, y, z], a "
-                                                   "landmark pair [from, to] or a segment name")
+                   kinelab::ParamSpec::any("view", "Direction the angle is seen from (the paper's r3): the angle "
+                                                   "is counter-clockwise positive as seen from the tip of this "
+                                                   "vector looking back at its start. X, Y, Z, -X, -Y, -Z, "
+                                                   "[x, y, z], a landmark pair [from, to] or a segment name")
                        .required(),
                    kinelab::ParamSpec::string("name", "Name of the output series").def("projected_angle")},
     };

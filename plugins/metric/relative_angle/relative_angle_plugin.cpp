@@ -1,17 +1,13 @@
 // metric.relative_angle: the angle between two vectors, 0..180 deg (paper eqs 28–30).
-#include <cmath>
-#include <limits>
-#include <numbers>
-
 #include <kinelab/kinelab.hpp>
-#include <kinelab/math/angle_series.hpp>
+#include <kinelab/math/angle_frames.hpp>
 #include <kinelab/math/landmark_vector.hpp>
+#include <kinelab/math/series_columns.hpp>
 #include <kinelab/math/vector_angles.hpp>
 
 namespace {
 
 namespace km = kinelab::math;
-constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
 class RelativeAngleStage final : public kinelab::Stage {
  public:
@@ -21,38 +17,20 @@ class RelativeAngleStage final : public kinelab::Stage {
   kinelab::Outputs run(const kinelab::Inputs& inputs, kinelab::StageContext& ctx) override {
     auto points = inputs.one<kinelab::Points3D>("points");
     const auto col = km::landmark_columns(*points, {a_.from, a_.to, b_.from, b_.to});
-    const Eigen::Index n = points->frames();
-    Eigen::VectorXd angle_deg(n);
-    std::vector<km::SampleStatus> status(static_cast<std::size_t>(n), km::SampleStatus::missing);
-    Eigen::Index zero_length = 0, present = 0;
-    for (Eigen::Index f = 0; f < n; ++f) {
-      const Eigen::Vector3d a = km::pair_vector(*points, col[0], col[1], f);
-      const Eigen::Vector3d b = km::pair_vector(*points, col[2], col[3], f);
-      angle_deg[f] = std::numeric_limits<double>::quiet_NaN();
-      if (!a.allFinite() || !b.allFinite()) continue;
-      ++present;
-      const auto angle = km::relative_angle_rad(a, b);  // eqs 28–30
-      if (!angle) {
-        ++zero_length;
-        continue;
-      }
-      angle_deg[f] = *angle * kDegPerRad;
-      status[static_cast<std::size_t>(f)] = km::SampleStatus::measured;
-    }
-    if (present == 0)
-      throw kinelab::DataError("relative angle '" + name_ + "': no frame has all of the landmarks of a = " +
-                               a_.label + " and b = " + b_.label);
-    if (zero_length == present)
-      throw kinelab::DataError("relative angle '" + name_ + "': a = " + a_.label + " or b = " + b_.label +
-                               " has zero length in every frame; the angle is undefined");
-    const std::string summary = km::summarize_status(status, points->first_frame);
-    if (!summary.empty()) ctx.log().warn("relative angle '" + name_ + "': " + summary);
-    ctx.log().info("relative angle '" + name_ + "' between " + a_.label + " and " + b_.label + " over " +
-                   std::to_string(n) + " frames");
-
     auto out = std::make_shared<kinelab::SeriesSet>(km::series_on_time_base(*points));
-    km::append_series(*out, {name_, "deg", "angle between " + a_.label + " and " + b_.label + ", 0..180"}, angle_deg);
-    km::append_series(*out, {name_ + "_flag", "1", km::kFlagDescription}, km::flag_column(status));
+    const km::AngleMessages messages{
+        .what = "relative angle '" + name_ + "'",
+        .no_data = "no frame has all of the landmarks of a = " + a_.label + " and b = " + b_.label,
+        .all_undefined = "a = " + a_.label + " or b = " + b_.label + " has zero length in every frame; the angle is undefined",
+        .undefined_note = "",
+        .info = " between " + a_.label + " and " + b_.label + " over " + std::to_string(points->frames()) + " frames"};
+    km::append_angle_series(*out, {name_, "deg", "angle between " + a_.label + " and " + b_.label + ", 0..180"},
+                            messages, ctx.log(), [&](Eigen::Index f) -> km::FrameAngle {
+                              const Eigen::Vector3d a = km::pair_vector(*points, col[0], col[1], f);
+                              const Eigen::Vector3d b = km::pair_vector(*points, col[2], col[3], f);
+                              if (!a.allFinite() || !b.allFinite()) return km::FrameAngle::no_data();
+                              return km::relative_angle_rad(a, b);  // eqs 28–30
+                            });
     kinelab::Outputs outputs;
     outputs.add("series", std::shared_ptr<const kinelab::SeriesSet>(std::move(out)));
     return outputs;

@@ -1,12 +1,15 @@
 // metric.segment_length: an example of a lab's own metric plugin, built out of tree
 // against the installed SDK (find_package(kinelab)). It outputs the length of the vector
-// from landmark `from` to landmark `to` in every frame, in metres.
-#include <cmath>
-#include <limits>
-
+// from landmark `from` to landmark `to` in every frame, in metres (NaN where either is
+// missing). Its test, through the testing kit (kinelab/testing.hpp), is
+// tests/testing/segment_length_example_test.cpp; docs/writing-a-plugin.md walks through both.
 #include <kinelab/kinelab.hpp>
+#include <kinelab/math/landmark_vector.hpp>
+#include <kinelab/math/series_columns.hpp>
 
 namespace {
+
+namespace km = kinelab::math;
 
 class SegmentLengthStage final : public kinelab::Stage {
  public:
@@ -15,21 +18,13 @@ class SegmentLengthStage final : public kinelab::Stage {
 
   kinelab::Outputs run(const kinelab::Inputs& inputs, kinelab::StageContext& ctx) override {
     auto points = inputs.one<kinelab::Points3D>("points");
-    const auto a = points->landmark_index(from_);
-    const auto b = points->landmark_index(to_);
-    if (!a || !b)
-      throw kinelab::DataError("landmark '" + (!a ? from_ : to_) + "' is not in the 3D points");
-
-    auto out = std::make_shared<kinelab::SeriesSet>();
-    out->fps = points->fps;
-    out->t0_s = points->t0_s;
-    out->first_frame = points->first_frame;
-    out->series.push_back({name_, "m", "distance from " + from_ + " to " + to_});
-    out->values.resize(points->frames(), 1);
+    // Throws DataError naming a landmark the points lack (or never have).
+    const auto col = km::landmark_columns(*points, {from_, to_});
+    Eigen::VectorXd length_m(points->frames());
     for (Eigen::Index f = 0; f < points->frames(); ++f)
-      out->values(f, 0) = points->has(f, *a) && points->has(f, *b)
-                              ? (points->at(f, *b) - points->at(f, *a)).norm()
-                              : std::numeric_limits<double>::quiet_NaN();
+      length_m[f] = km::pair_vector(*points, col[0], col[1], f).norm();  // NaN where one is missing
+    auto out = std::make_shared<kinelab::SeriesSet>(km::series_on_time_base(*points));
+    km::append_series(*out, {name_, "m", "distance from " + from_ + " to " + to_}, length_m);
     ctx.log().info("segment length '" + name_ + "' over " + std::to_string(points->frames()) + " frames");
     kinelab::Outputs outputs;
     outputs.add("series", std::shared_ptr<const kinelab::SeriesSet>(std::move(out)));
@@ -63,11 +58,8 @@ class SegmentLengthPlugin final : public kinelab::Plugin {
     const auto& from = params.string("from");
     const auto& to = params.string("to");
     if (from == to) throw kinelab::ParamError("to", "'to' must differ from 'from' (both are '" + from + "')");
-    if (setup.model)
-      for (const auto* lm : {&from, &to})
-        if (!setup.model->has_landmark(*lm))
-          throw kinelab::ParamError(lm == &from ? "from" : "to",
-                                    "landmark '" + *lm + "' is not in body model '" + setup.model->name + "'");
+    km::check_model_landmark(from, "from", setup.model);  // only when the config names a model
+    km::check_model_landmark(to, "to", setup.model);
     return std::make_unique<SegmentLengthStage>(from, to, params.string("name"));
   }
 };

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <limits>
 #include <map>
 #include <optional>
@@ -104,5 +105,51 @@ class KINELAB_SDK_EXPORT Params {
  private:
   std::map<std::string, Value> values_;
 };
+
+/// Why `value` does not fit `spec` (type, range, choices), or nothing when it does, e.g.
+/// "value -3 is out of range [0.01, inf) Hz". The host and kinelab/testing.hpp share it.
+KINELAB_SDK_EXPORT std::optional<std::string> check_param_value(const ParamSpec& spec, const Value& value);
+
+/// `value` with its path strings (type path / path_map) made absolute against `base_dir`;
+/// other types unchanged. Source positions are kept.
+KINELAB_SDK_EXPORT Value resolve_param_paths(const ParamSpec& spec, const Value& value,
+                                             const std::filesystem::path& base_dir);
+
+/// One-line description of a declaration for messages and `describe`:
+/// "number, Hz, in [0.01, inf), default 6".
+KINELAB_SDK_EXPORT std::string describe_param(const ParamSpec& spec);
+
+/// One problem check_params found.
+struct ParamProblem {
+  /// What is wrong. Zero is "invalid".
+  enum class Kind { invalid = 0, unknown, bad_value, missing_required };
+  Kind kind = Kind::invalid;
+  std::string param;    ///< the parameter's name as given (unknown) or declared
+  std::string message;  ///< one line, exactly as the host prints it after FILE:LINE:COL
+};
+
+/// What check_params gives.
+struct CheckedParams {
+  /// The values Plugin::create receives: given ones checked, paths absolute, defaults filled.
+  std::map<std::string, Value> values;
+  /// Names of `values` in the order they were filled: given ones in the config's order,
+  /// then defaulted ones in declaration order.
+  std::vector<std::string> order;
+  /// Everything wrong, in the order found (given ones first, then missing required ones).
+  std::vector<ParamProblem> problems;
+};
+
+/// Turns `suggest(word, known)` into a did-you-mean suffix ("; did you mean 'x'?") or "".
+using SuggestFunction = std::function<std::string(const std::string& word, const std::vector<std::string>& known)>;
+
+/// Checks a stage's `with:` map (`with` is a map or null) against the declarations `specs` of
+/// plugin `plugin_name`, exactly as the host does at validation: unknown names are refused
+/// (with `suggest`'s did-you-mean when given), values checked with check_param_value, a null
+/// value of an optional parameter means "use the default", path values are resolved against
+/// `base_dir`, defaults are filled in and missing required parameters are reported.
+KINELAB_SDK_EXPORT CheckedParams check_params(const std::string& plugin_name, const std::string& stage_id,
+                                              const std::vector<ParamSpec>& specs, const Value& with,
+                                              const std::filesystem::path& base_dir,
+                                              const SuggestFunction& suggest = {});
 
 }  // namespace kinelab

@@ -147,6 +147,12 @@ class KINELAB_SDK_EXPORT StageContext {
   virtual std::filesystem::path write_artifact_file(
       const std::string& relative_name, const std::string& description,
       const std::function<void(const std::filesystem::path& temp_path)>& write) = 0;
+  /// Reports how far the stage is (`fraction` in [0, 1]) with a short text.
+  virtual void progress(double fraction, std::string_view text);  // default: nothing
+  /// True once the user asked the run to stop (SIGINT/SIGTERM); a long stage checks it.
+  virtual bool stop_requested() const;                            // default: false
+  /// True when a display is available to interactive stages.
+  virtual bool display_available() const;                         // default: false
 };
 
 /// One configured stage of a pipeline.

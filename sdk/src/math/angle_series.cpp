@@ -122,24 +122,6 @@ std::string summarize_status(const std::vector<SampleStatus>& status, std::int64
   return line;
 }
 
-SeriesSet series_on_time_base(const Points3D& points) {
-  SeriesSet set;
-  set.fps = points.fps;
-  set.t0_s = points.t0_s;
-  set.first_frame = points.first_frame;
-  set.values.resize(points.frames(), 0);
-  return set;
-}
-
-void append_series(SeriesSet& set, SeriesInfo info, const Eigen::VectorXd& values) {
-  if (values.size() != set.values.rows())
-    throw Error("append_series: series '" + info.name + "' has " + std::to_string(values.size()) +
-                " samples, the set has " + std::to_string(set.values.rows()) + " frames");
-  set.values.conservativeResize(Eigen::NoChange, set.values.cols() + 1);
-  set.values.col(set.values.cols() - 1) = values;
-  set.series.push_back(std::move(info));
-}
-
 Eigen::VectorXd flag_column(const std::vector<SampleStatus>& status) {
   Eigen::VectorXd flags(static_cast<Eigen::Index>(status.size()));
   for (std::size_t f = 0; f < status.size(); ++f) flags[static_cast<Eigen::Index>(f)] = flag_value(status[f]);

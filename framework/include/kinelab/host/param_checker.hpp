@@ -1,6 +1,9 @@
 #pragma once
 /// \file
-/// Checking parameter values against their declarations.
+/// Checking parameter values against their declarations. The checks live in the SDK
+/// (kinelab/params.hpp: check_param_value, resolve_param_paths, describe_param,
+/// check_params) so that the host and the testing kit (kinelab/testing.hpp) refuse and fill
+/// parameters with one implementation; the host uses them through these names.
 
 #include <filesystem>
 #include <optional>
@@ -10,15 +13,10 @@
 
 namespace kinelab::host {
 
-/// Why `value` does not fit `spec` (type, range, choices), or nothing when it does.
-/// E.g. "expected a number in [0.01, inf), got -3".
-std::optional<std::string> check_param_value(const ParamSpec& spec, const Value& value);
+using kinelab::check_param_value;
+using kinelab::describe_param;
 
 /// `value` with path strings (type path / path_map) made absolute against `base_dir`.
 Value resolve_paths(const ParamSpec& spec, const Value& value, const std::filesystem::path& base_dir);
-
-/// One-line description of a declaration for messages and `describe`:
-/// "number, Hz, in [0.01, inf), default 6".
-std::string describe_param(const ParamSpec& spec);
 
 }  // namespace kinelab::host

@@ -21,8 +21,6 @@
 
 #include <Eigen/Core>
 
-#include "kinelab/data/points3d.hpp"
-#include "kinelab/data/series.hpp"
 #include "kinelab/math/euler.hpp"
 #include "kinelab/sdk_export.hpp"
 
@@ -64,13 +62,6 @@ KINELAB_SDK_EXPORT std::vector<SampleStatus> interpolate_singular(Eigen::Ref<Eig
 /// (NaN, flag 2), with their frame numbers (row + first_frame) as ranges, e.g.
 /// "3 of 120 frames interpolated (flag 1): 17-19; 0 missing". Empty when all are measured.
 KINELAB_SDK_EXPORT std::string summarize_status(const std::vector<SampleStatus>& status, std::int64_t first_frame);
-
-/// An empty SeriesSet on the time base of `points` (fps, t0_s, first_frame) with
-/// `points.frames()` rows and no columns yet.
-KINELAB_SDK_EXPORT SeriesSet series_on_time_base(const Points3D& points);
-
-/// Appends column `info` with `values` to `set`. Throws kinelab::Error when the lengths differ.
-KINELAB_SDK_EXPORT void append_series(SeriesSet& set, SeriesInfo info, const Eigen::VectorXd& values);
 
 /// The `<name>_flag` column for `status` (flag_value of each frame).
 KINELAB_SDK_EXPORT Eigen::VectorXd flag_column(const std::vector<SampleStatus>& status);

@@ -6,7 +6,7 @@
 ///   builds a frame with X along a and Z along a × b and takes tan⁻¹(Y2 / X2) of b's
 ///   coordinates; Y2 = |a × b| / |a| and X2 = a·b / |a|, so this is computed as
 ///   atan2(|a × b|, a·b), which stays accurate near 0 and π where acos(a·b / |a||b|) does not.
-/// - projected_angle_rad(a, b, view): the angle of b against a seen along `view`, −π..π
+/// - projected_angle_rad(a, b, view): the angle of b against a seen from `view` (the paper's r3), −π..π
 ///   (eqs 21–27): Z along view, Y along view × a (eq. 21), X = Y × Z (eq. 22); with b's
 ///   coordinates (X2, Y2) in that frame (eq. 26), θ = atan2(Y2, X2) (eq. 27). It is
 ///   positive when b is counter-clockwise from a about `view` by the right-hand rule, i.e.
@@ -38,7 +38,7 @@ inline constexpr double kMinVectorNorm = 1e-12;
 /// The angle between a and b, 0..π (eqs 28–30), or nothing when a or b is zero.
 KINELAB_SDK_EXPORT std::optional<double> relative_angle_rad(const Eigen::Vector3d& a, const Eigen::Vector3d& b);
 
-/// The angle of b against a seen along `view`, −π..π, counter-clockwise about `view`
+/// The angle of b against a seen from `view` (r3), −π..π, counter-clockwise about `view`
 /// positive (eqs 21–27); nothing when a vector is zero or a or b is parallel to `view`.
 KINELAB_SDK_EXPORT std::optional<double> projected_angle_rad(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                                                              const Eigen::Vector3d& view);
