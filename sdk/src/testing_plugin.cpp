@@ -67,24 +67,35 @@ PluginUnderTest::PluginUnderTest(std::shared_ptr<const Plugin> plugin) : plugin_
   if (!plugin_) throw Error("PluginUnderTest needs a plugin");
 }
 
-Params PluginUnderTest::params(const ParamValues& given, const std::filesystem::path& config_dir) const {
-  const auto& info = plugin_->info();
+namespace {
+
+// The host's checks (kinelab::check_params); the first problem as the ParamError the host's
+// message would be.
+Params checked_params(const PluginInfo& info, const ParamValues& given, const std::string& stage_id,
+                      const std::filesystem::path& config_dir) {
   const auto base = config_dir.empty() ? std::filesystem::current_path() : config_dir;
-  CheckedParams checked = check_params(info.name, "test", info.params, Value(Value::Map(given.begin(), given.end())), base);
+  CheckedParams checked = check_params(info.name, stage_id, info.params, Value(Value::Map(given.begin(), given.end())), base);
   if (!checked.problems.empty()) throw ParamError(checked.problems.front().param, checked.problems.front().message);
   return Params(std::move(checked.values));
 }
 
-std::unique_ptr<Stage> PluginUnderTest::create(const ParamValues& given, const StageSetup& setup) const {
-  const auto& info = plugin_->info();
-  const auto base = setup.config_dir.empty() ? std::filesystem::current_path() : setup.config_dir;
-  CheckedParams checked = check_params(info.name, setup.stage_id, info.params, Value(Value::Map(given.begin(), given.end())), base);
-  if (!checked.problems.empty()) throw ParamError(checked.problems.front().param, checked.problems.front().message);
+std::unique_ptr<Stage> build_stage(const Plugin& plugin, const Params& params, const StageSetup& setup) {
+  const auto& info = plugin.info();
   if (info.needs_model && !setup.model)
     throw Error("plugin " + info.name + " needs a body model: add 'model: models/<name>.yaml' to the config");
-  auto stage = plugin_->create(Params(std::move(checked.values)), setup);
+  auto stage = plugin.create(params, setup);
   if (!stage) throw Error("plugin " + info.name + " built no stage for '" + setup.stage_id + "'");
   return stage;
+}
+
+}  // namespace
+
+Params PluginUnderTest::params(const ParamValues& given, const std::filesystem::path& config_dir) const {
+  return checked_params(plugin_->info(), given, "test", config_dir);
+}
+
+std::unique_ptr<Stage> PluginUnderTest::create(const ParamValues& given, const StageSetup& setup) const {
+  return build_stage(*plugin_, checked_params(plugin_->info(), given, setup.stage_id, setup.config_dir), setup);
 }
 
 std::unique_ptr<Stage> PluginUnderTest::create(const ParamValues& given, const BodyModel* model) const {
@@ -93,9 +104,9 @@ std::unique_ptr<Stage> PluginUnderTest::create(const ParamValues& given, const B
 
 StageResult PluginUnderTest::run(const ParamValues& given, const PortData& inputs, TestContext& ctx) const {
   const StageSetup setup{ctx.stage_id(), ctx.config_dir(), ctx.model()};
-  auto stage = create(given, setup);
+  const Params params = checked_params(plugin_->info(), given, setup.stage_id, setup.config_dir);
+  auto stage = build_stage(*plugin_, params, setup);
   // As the host does: the files a stage reads (path params) are inputs no artifact may overwrite.
-  const Params params = this->params(given, setup.config_dir);
   for (const auto& spec : plugin_->info().params) {
     if (!params.has(spec.name)) continue;
     if (spec.type == ParamType::path) ctx.add_input_file(params.path(spec.name));
