@@ -74,7 +74,8 @@ namespace {
 Params checked_params(const PluginInfo& info, const ParamValues& given, const std::string& stage_id,
                       const std::filesystem::path& config_dir) {
   const auto base = config_dir.empty() ? std::filesystem::current_path() : config_dir;
-  CheckedParams checked = check_params(info.name, stage_id, info.params, Value(Value::Map(given.begin(), given.end())), base);
+  const Value with(Value::Map(given.begin(), given.end()));
+  CheckedParams checked = check_params(info.name, stage_id, info.params, with, base);
   if (!checked.problems.empty()) throw ParamError(checked.problems.front().param, checked.problems.front().message);
   return Params(std::move(checked.values));
 }

@@ -29,7 +29,8 @@ class ProjectedAngleStage final : public kinelab::Stage {
     auto out = std::make_shared<kinelab::SeriesSet>(km::series_on_time_base(*points));
     const km::AngleMessages messages{
         .what = "projected angle '" + name_ + "'",
-        .no_data = "no frame has all the landmarks of a = " + a_.label + ", b = " + b_.label + " and view = " + view_.label,
+        .no_data =
+            "no frame has all the landmarks of a = " + a_.label + ", b = " + b_.label + " and view = " + view_.label,
         .all_undefined = "undefined in every frame (a zero vector, or a = " + a_.label + " or b = " + b_.label +
                          " parallel to view = " + view_.label + ")",
         .undefined_note = "a zero vector or a or b along view",
@@ -44,7 +45,8 @@ class ProjectedAngleStage final : public kinelab::Stage {
                               const Eigen::Vector3d b = km::pair_vector(*points, col[2], col[3], f);
                               const Eigen::Vector3d view =
                                   view_.fixed ? *view_.fixed : km::pair_vector(*points, col[4], col[5], f);
-                              if (!a.allFinite() || !b.allFinite() || !view.allFinite()) return km::FrameAngle::no_data();
+                              if (!a.allFinite() || !b.allFinite() || !view.allFinite())
+                                return km::FrameAngle::no_data();
                               return km::projected_angle_rad(a, b, view);  // eqs 21–27
                             });
     kinelab::Outputs outputs;

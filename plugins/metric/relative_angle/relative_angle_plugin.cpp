@@ -21,7 +21,8 @@ class RelativeAngleStage final : public kinelab::Stage {
     const km::AngleMessages messages{
         .what = "relative angle '" + name_ + "'",
         .no_data = "no frame has all of the landmarks of a = " + a_.label + " and b = " + b_.label,
-        .all_undefined = "a = " + a_.label + " or b = " + b_.label + " has zero length in every frame; the angle is undefined",
+        .all_undefined =
+            "a = " + a_.label + " or b = " + b_.label + " has zero length in every frame; the angle is undefined",
         .undefined_note = "",
         .info = " between " + a_.label + " and " + b_.label + " over " + std::to_string(points->frames()) + " frames"};
     km::append_angle_series(*out, {name_, "deg", "angle between " + a_.label + " and " + b_.label + ", 0..180"},

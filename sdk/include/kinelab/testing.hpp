@@ -184,7 +184,9 @@ class KINELAB_SDK_EXPORT PluginUnderTest {
   /// The Params the host would hand Plugin::create for a stage with `with: given`: the same
   /// checks, default filling and path resolution (against `config_dir`, default the current
   /// folder) as `kinelab validate`. Throws ParamError carrying the host's message for the
-  /// first problem (an unknown or bad parameter, a missing required one).
+  /// first problem (an unknown or bad parameter, a missing required one). For an unknown
+  /// name the host adds a did-you-mean suggestion the kit does not make (the suggester is
+  /// the host's); the rest of the message is the same.
   Params params(const ParamValues& given, const std::filesystem::path& config_dir = {}) const;
   /// Plugin::create with params(given, setup.config_dir) and `setup`. Like the host, refuses
   /// (Error) a plugin that needs a body model when `setup.model` is null.
