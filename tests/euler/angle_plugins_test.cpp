@@ -120,7 +120,7 @@ TEST(ProjectedAnglePlugin, SignsAndViews) {
     p["view"] = std::move(view);
     return plugin.run(p, {{"points", points}}).column("p");
   };
-  // Seen along +Z: from +Y to −X is counter-clockwise about +Z (Z × Y = −X): +90 deg at a 90-deg knee.
+  // Seen from +Z: from +Y to −X is counter-clockwise about +Z (Z × Y = −X): +90 deg at a 90-deg knee.
   EXPECT_NEAR(with_view("Z")[0], 90.0, 1e-12);
   EXPECT_NEAR(with_view("Z")[1], 135.0, 1e-12);
   EXPECT_NEAR(with_view("-Z")[0], -90.0, 1e-12);

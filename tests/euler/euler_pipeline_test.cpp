@@ -115,7 +115,7 @@ TEST(EulerPipeline, MetricsThroughTheCliMatchTheKnownMotion) {
                             std::abs(table.at(f, col("right_thigh_phi")) - q[2])});
     worst_knee = std::max(worst_knee, std::abs(table.at(f, col("knee")) - knee_angle(t) * kDeg));
     EXPECT_EQ(table.at(f, col("right_thigh_flag")), 0.0);
-    // Seen along lab Z: the closed form atan2(Z·(a × b), a·b − a_z b_z) of the points.
+    // Seen from lab +Z: the closed form atan2(Z·(a × b), a·b − a_z b_z) of the points.
     const auto fi = static_cast<Eigen::Index>(f);
     const Eigen::Vector3d a = points->at(fi, 7) - points->at(fi, 9), b = points->at(fi, 11) - points->at(fi, 9);
     EXPECT_NEAR(table.at(f, col("knee_z")), std::atan2(a.x() * b.y() - a.y() * b.x(), a.x() * b.x() + a.y() * b.y()) * kDeg,

@@ -55,7 +55,7 @@ TEST(RelativeAngle, UndefinedForZeroOrNonFinite) {
 }
 
 TEST(ProjectedAngle, SignsRangeAndCounterClockwiseConvention) {
-  // Seen along +Z (right-hand rule about +Z): X -> Y is +90, X -> -Y is −90.
+  // Seen from +Z (right-hand rule about +Z): X -> Y is +90, X -> -Y is −90.
   EXPECT_NEAR(*km::projected_angle_rad(X, Y, Z), kPi / 2, 1e-15);
   EXPECT_NEAR(*km::projected_angle_rad(X, -Y, Z), -kPi / 2, 1e-15);
   EXPECT_NEAR(*km::projected_angle_rad(X, Y, -Z), -kPi / 2, 1e-15);  // reversing the view flips the sign
