@@ -1,5 +1,6 @@
 #include "kinelab/host/cli.hpp"
 
+#include <algorithm>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -128,6 +129,7 @@ struct Args {
   std::optional<std::string> config;
   unsigned threads = 0;
   bool help = false, json = false, markdown = false, all = false, quiet = false, verbose = false;
+  std::vector<std::string> options;  ///< every option given, as written (e.g. "--out"), in order
 };
 
 class UsageError : public std::runtime_error {
@@ -147,6 +149,7 @@ Args parse_args(int argc, char** argv) {
   };
   for (; i < v.size(); ++i) {
     const std::string& s = v[i];
+    if (s.size() > 1 && s[0] == '-') a.options.push_back(s);
     if (s == "-h" || s == "--help") a.help = true;
     else if (s == "--version") a.command = a.command.empty() ? "--version" : a.command;
     else if (s == "--out") a.out = need_value(s);
@@ -176,6 +179,27 @@ Args parse_args(int argc, char** argv) {
     else a.positional.push_back(s);
   }
   return a;
+}
+
+// The options each command takes; every other option is refused (so `validate --out x`
+// does not silently ignore --out). -h/--help is taken by every command.
+const std::vector<std::pair<std::string, std::vector<std::string>>> kCommandOptions{
+    {"run", {"--out", "--set", "--threads", "--plugin-path", "--quiet", "--verbose"}},
+    {"validate", {"--set", "--plugin-path"}},
+    {"plugins", {"--json", "--config", "--plugin-path"}},
+    {"describe", {"--all", "--markdown", "--json", "--plugin-path"}},
+};
+
+void refuse_foreign_options(const Args& a) {
+  for (const auto& [command, taken] : kCommandOptions) {
+    if (command != a.command) continue;
+    for (const auto& opt : a.options) {
+      if (opt == "-h" || opt == "--help") continue;
+      if (std::find(taken.begin(), taken.end(), opt) == taken.end())
+        throw UsageError("'" + a.command + "' does not take option '" + opt + "'" + did_you_mean(opt, taken) +
+                         "; see 'kinelab " + a.command + " --help'");
+    }
+  }
 }
 
 // The log goes to the terminal and, in full, to run.log. The run.log copy grows with what is
@@ -365,6 +389,7 @@ int run_cli(int argc, char** argv) {
       else throw UsageError("unknown command '" + a.command + "'" + did_you_mean(a.command, kCommands));
       return kExitOk;
     }
+    refuse_foreign_options(a);
     if (a.command == "run") return cmd_run(a);
     if (a.command == "validate") return cmd_validate(a);
     if (a.command == "plugins") return cmd_plugins(a);

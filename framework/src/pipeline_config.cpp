@@ -144,25 +144,57 @@ class ConfigReader {
     } else {
       st.with = Value(Value::Map{});
     }
-    if (const Value* inputs = s.find("inputs")) {
-      if (inputs->is_string()) {
-        st.inputs.push_back({inputs->as_string(), at(*inputs)});
-      } else if (!inputs->is_list()) {
-        sink_.error(at(*inputs), "'inputs' must be a list of stage ids, got " + inputs->to_text());
-      } else {
-        for (const auto& i : inputs->as_list()) {
-          if (!i.is_string()) {
-            sink_.error(at(i), "'inputs' entries must be stage ids, got " + i.to_text());
-            continue;
-          }
-          st.inputs.push_back({i.as_string(), at(i)});
-        }
-      }
-    }
+    if (const Value* inputs = s.find("inputs")) read_inputs(*inputs, st);
     cfg_.stages.push_back(std::move(st));
   }
 
  private:
+  // "stage" or "stage.port"; stage ids cannot hold a dot, so the first dot splits them.
+  InputRef input_ref(const Value& v, const std::string& port, SourceLocation port_where) {
+    InputRef ref;
+    const std::string& text = v.as_string();
+    const auto dot = text.find('.');
+    ref.stage = text.substr(0, dot);
+    if (dot != std::string::npos) ref.source_port = text.substr(dot + 1);
+    ref.port = port;
+    ref.where = at(v);
+    ref.port_where = std::move(port_where);
+    if (ref.stage.empty() || (dot != std::string::npos && ref.source_port.empty()))
+      sink_.error(ref.where, "'" + text + "' is not a stage input: write a stage id or STAGE.PORT, e.g. 'filter.points'");
+    return ref;
+  }
+
+  // The list form `[a, b.port]` (or one string) or the map form `{port: a, other: [b, c]}`.
+  void read_inputs(const Value& inputs, StageConfig& st) {
+    const std::string expected = "'inputs' must be a list of stages ([a, b.port]) or a map of input ports "
+                                 "({points: a, reference: b.port})";
+    auto add = [&](const Value& v, const std::string& port, const SourceLocation& port_where) {
+      if (!v.is_string()) {
+        sink_.error(at(v), "'inputs' entries must be stage ids or STAGE.PORT, got " + v.to_text());
+        return;
+      }
+      InputRef ref = input_ref(v, port, port_where);
+      if (!ref.stage.empty()) st.inputs.push_back(std::move(ref));
+    };
+    if (inputs.is_string()) {
+      add(inputs, {}, {});
+    } else if (inputs.is_list()) {
+      for (const auto& i : inputs.as_list()) add(i, {}, {});
+    } else if (inputs.is_map()) {
+      for (const auto& [port, v] : inputs.as_map()) {
+        const SourceLocation port_where = key_location(inputs, port);
+        if (v.is_list()) {
+          if (v.as_list().empty()) sink_.error(at(v), "input port '" + port + "' lists no stage");
+          for (const auto& i : v.as_list()) add(i, port, port_where);
+        } else {
+          add(v, port, port_where);
+        }
+      }
+    } else {
+      sink_.error(at(inputs), expected + ", got " + inputs.to_text());
+    }
+  }
+
   PipelineConfig& cfg_;
   DiagnosticSink& sink_;
 };

@@ -113,11 +113,9 @@ RunResult run_pipeline(const ValidatedPipeline& pipeline, OutputFolder& out, con
     const PluginInfo& info = vs.plugin->info();
     StageRecord rec{vs.config->id, info.name, info.version, vs.plugin->file, 0.0, false, {}, {}};
     Inputs inputs;
-    for (const auto& ref : vs.config->inputs)
-      for (const auto& [port, data] : produced.at(ref.stage).items()) {
-        auto route = vs.port_for_kind.find(kind_of(data));
-        if (route != vs.port_for_kind.end()) inputs.add(route->second, data);  // shares, never copies
-      }
+    for (const auto& route : vs.routes)  // routed by port name at validation
+      for (const auto& [port, data] : produced.at(route.stage).items())
+        if (port == route.output_port) inputs.add(route.input_port, data);  // shares, never copies
     HostStageContext ctx(vs.config->id, pipeline.model.get(), threads, out, log);
     log->info("stage '{}' ({}) ...", vs.config->id, info.name);
     const auto start = clock::now();

@@ -31,6 +31,8 @@ host_fixture(renderer good good/renderer_plugin.cpp)
 host_fixture(exporter good good/exporter_plugin.cpp)
 host_fixture(fail good good/failing_plugin.cpp)
 host_fixture(picky good good/picky_plugin.cpp)
+host_fixture(two_trials good good/two_trials_plugin.cpp)
+host_fixture(pair good good/pair_source_plugin.cpp)
 
 # Broken plugins, one folder each (the duplicate pair shares one).
 host_fixture(wrong_abi wrong_abi broken/wrong_abi_plugin.cpp DEFINES FIXTURE_WRONG_SDK_MAJOR)
@@ -61,6 +63,7 @@ host_test(host_units_test SOURCES sha256_test.cpp yaml_value_test.cpp suggest_te
 host_test(host_plugins_test SOURCES plugin_discovery_test.cpp broken_plugin_test.cpp)
 host_test(host_config_errors_test SOURCES config_error_check.cpp config_schema_errors_test.cpp
                                           config_stage_errors_test.cpp config_graph_errors_test.cpp
+                                          config_ports_errors_test.cpp
                                           cli_usage_errors_test.cpp)
 host_test(host_run_test SOURCES run_record_test.cpp run_output_test.cpp run_failure_test.cpp
                                 run_dataflow_test.cpp)
@@ -76,3 +79,12 @@ add_test(NAME HostSdkPackage.InstallBuildAndRunExample
                  $<TARGET_FILE:kinelab> ${_fixtures}/good ${KINELAB_PYTHON}
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(HostSdkPackage.InstallBuildAndRunExample PROPERTIES TIMEOUT 240)
+
+# Named input ports with an out-of-tree plugin built against the installed SDK
+# (tests/host/out_of_tree_ports_test.sh, plugin in tests/host/out_of_tree/two_trials).
+add_test(NAME HostOutOfTreePorts.EachTrialOnItsOwnPort
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree_ports_test.sh
+                 ${CMAKE_COMMAND} ${KINELAB_NINJA} ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                 $<TARGET_FILE:kinelab> ${_fixtures}/good
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(HostOutOfTreePorts.EachTrialOnItsOwnPort PROPERTIES TIMEOUT 240)

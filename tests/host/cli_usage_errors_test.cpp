@@ -101,6 +101,30 @@ TEST(HostCliUsage, UnknownOptionsAndCommandsExitWith2) {
   }
 }
 
+TEST(HostCliUsage, OptionsACommandDoesNotTakeAreRefused) {
+  const std::vector<Usage> cases{
+      {{"validate", "p.yaml", "--out", "x"},
+       "kinelab: error: 'validate' does not take option '--out'; see 'kinelab validate --help'"},
+      {{"validate", "p.yaml", "--threads", "2"},
+       "kinelab: error: 'validate' does not take option '--threads'; see 'kinelab validate --help'"},
+      {{"run", "p.yaml", "--json"}, "kinelab: error: 'run' does not take option '--json'; see 'kinelab run --help'"},
+      {{"plugins", "--all"}, "kinelab: error: 'plugins' does not take option '--all'; see 'kinelab plugins --help'"},
+      {{"plugins", "--set", "a.b=1"},
+       "kinelab: error: 'plugins' does not take option '--set'; see 'kinelab plugins --help'"},
+      {{"describe", "x", "--config", "p.yaml"},
+       "kinelab: error: 'describe' does not take option '--config'; see 'kinelab describe --help'"},
+      {{"describe", "--all", "--quiet"},
+       "kinelab: error: 'describe' does not take option '--quiet'; see 'kinelab describe --help'"},
+  };
+  for (const auto& c : cases) {
+    const auto r = th::cli(c.args, th::plugin_env({}));
+    std::string joined;
+    for (const auto& a : c.args) joined += " " + a;
+    EXPECT_EQ(r.exit_code, 2) << "kinelab" << joined;
+    EXPECT_EQ(r.err, c.error + "\n") << "kinelab" << joined;
+  }
+}
+
 TEST(HostCliUsage, NoCommandPrintsHelpAndExitsWith2) {
   const auto r = th::cli({}, th::plugin_env({}));
   EXPECT_EQ(r.exit_code, 2);

@@ -123,4 +123,58 @@ TEST(HostDataflow, SetOverridesAParameter) {
   EXPECT_NE(read_file(dir / "p.yaml").find("frames: 3"), std::string::npos);
 }
 
+// Named input ports: fixture.two_trials takes Points3D on `points` and on `reference`; each
+// stage writes which trial (frames, landmarks) arrived on which port.
+TEST(HostDataflow, MapFormRoutesEachValueToItsNamedPort) {
+  TempDir dir;
+  write_file(dir / "p.yaml",
+             "kinelab: 1\nname: ports\nstages:\n"
+             "  - {id: still, use: fixture.points3d, with: {frames: 2, landmarks: [head]}}\n"
+             "  - {id: dyn, use: fixture.points3d, with: {frames: 7, landmarks: [hip, knee]}}\n"
+             "  - {id: flow, use: fixture.two_trials, inputs: {points: dyn, reference: still}}\n"
+             "  - id: swapped\n"
+             "    use: fixture.two_trials\n"
+             "    inputs:\n"
+             "      points: still\n"
+             "      reference: dyn\n");
+  const auto r = th::cli({"run", (dir / "p.yaml").string(), "--out", (dir / "out").string()},
+                         th::plugin_env({th::fixture_dir("good")}));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(read_file(dir / "out/flow.ports.txt"), "points: 7 frames, hip knee\nreference: 2 frames, head\n");
+  EXPECT_EQ(read_file(dir / "out/swapped.ports.txt"), "points: 2 frames, head\nreference: 7 frames, hip knee\n");
+}
+
+TEST(HostDataflow, StageDotPortPicksOneOutput) {
+  // fixture.pair gives `first` (3 frames, landmark a) and `second` (4 frames, b c).
+  TempDir dir;
+  write_file(dir / "p.yaml",
+             "kinelab: 1\nname: ports\nstages:\n"
+             "  - {id: pair, use: fixture.pair}\n"
+             "  - {id: pass, use: fixture.passthrough, inputs: [pair.second]}\n"
+             "  - {id: named, use: fixture.two_trials, inputs: {points: pair.second, reference: pair.first}}\n"
+             "  - {id: mixed, use: fixture.two_trials, inputs: {points: pair.first, reference: pass}}\n");
+  const auto r = th::cli({"run", (dir / "p.yaml").string(), "--out", (dir / "out").string()},
+                         th::plugin_env({th::fixture_dir("good")}));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(read_file(dir / "out/named.ports.txt"), "points: 4 frames, b c\nreference: 3 frames, a\n");
+  EXPECT_EQ(read_file(dir / "out/mixed.ports.txt"), "points: 3 frames, a\nreference: 4 frames, b c\n");
+}
+
+TEST(HostDataflow, MapFormFeedsAManyPortInListOrder) {
+  // fixture.sync gives one Points2D per camera on a `many` port, in the order it received them.
+  TempDir dir;
+  write_file(dir / "p.yaml",
+             "kinelab: 1\nname: ports\nstages:\n"
+             "  - {id: left, use: fixture.points2d, with: {camera: left}}\n"
+             "  - {id: right, use: fixture.points2d, with: {camera: right}}\n"
+             "  - {id: sync, use: fixture.sync, inputs: {points: [right, left]}}\n");
+  const auto r = th::cli({"run", (dir / "p.yaml").string(), "--out", (dir / "out").string()},
+                         th::plugin_env({th::fixture_dir("good")}));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rec = th::flatten_json_file(dir / "out/run.json");
+  EXPECT_EQ(rec.at("stages.2.outputs.#"), "2");
+  EXPECT_EQ(rec.at("stages.2.outputs.0"), "points: Points2D 'right': 5 frames x 3 landmarks at 100 Hz");
+  EXPECT_EQ(rec.at("stages.2.outputs.1"), "points: Points2D 'left': 5 frames x 3 landmarks at 100 Hz");
+}
+
 }  // namespace

@@ -16,10 +16,17 @@ namespace kinelab::host {
 /// The schema version this host reads (`kinelab: 1`).
 inline constexpr int kConfigSchemaVersion = 1;
 
-/// A reference to another stage in `inputs:`.
+/// A reference to another stage in `inputs:`: `stage` or `stage.port`, in the list form
+/// (`inputs: [a, b.points]`) or under an input port name in the map form
+/// (`inputs: {points: a, reference: b.points}`).
 struct InputRef {
   std::string stage;        ///< stage id
-  SourceLocation where;     ///< where it was written
+  std::string source_port;  ///< the output port of `stage` after the dot; empty: all its outputs
+  std::string port;         ///< map form: this stage's input port name; empty in the list form
+  SourceLocation where;     ///< where the reference was written
+  SourceLocation port_where;  ///< map form: where the input port name (the key) was written
+  /// "stage" or "stage.port", as written.
+  std::string text() const { return source_port.empty() ? stage : stage + "." + source_port; }
 };
 
 /// One entry of `stages:`.

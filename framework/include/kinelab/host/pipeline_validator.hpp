@@ -16,13 +16,22 @@
 
 namespace kinelab::host {
 
+/// One routed input: values of output port `output_port` of stage `stage` go to input port
+/// `input_port` of the stage that holds the route.
+struct InputRoute {
+  std::string stage;        ///< source stage id
+  std::string output_port;  ///< the source's output port
+  std::string input_port;   ///< the receiving stage's input port
+};
+
 /// A stage ready to run: its plugin, checked parameters and the built Stage object.
 struct ValidatedStage {
   const StageConfig* config = nullptr;
   const LoadedPlugin* plugin = nullptr;
   Params params;
   std::shared_ptr<Stage> stage;               ///< built at validation; its deleter keeps the library loaded
-  std::map<DataKind, std::string> port_for_kind;  ///< input routing: data kind -> input port name
+  /// Input routing, in the order of the config's `inputs:` (the order a `many` port receives).
+  std::vector<InputRoute> routes;
 };
 
 /// A checked pipeline.
