@@ -43,7 +43,7 @@ stages:
       points: dynamic_trial
 YAML
 export KINELAB_PLUGIN_PATH="$tmp/build:$fixtures"
-"$kinelab" run "$tmp/compare.yaml" --out "$tmp/out" --quiet || fail "the pipeline with the out-of-tree plugin failed"
+"$kinelab" run "$tmp/compare.yaml" --out "$tmp/out" --quiet > "$tmp/run.out" || fail "the pipeline with the out-of-tree plugin failed"
 expected=$'points: 7 frames, hip knee\nreference: 2 frames, head'
 [ "$(cat "$tmp/out/compare.ports.txt")" = "$expected" ] \
   || fail "the ports received the wrong trials: $(cat "$tmp/out/compare.ports.txt")"
@@ -56,6 +56,6 @@ set +e
 status=$?
 set -e
 [ "$status" -eq 2 ] || fail "validate of a mistyped port exited with $status, expected 2"
-want="$tmp/typo.yaml:8:7: error: unknown input port 'refrence' of stage 'compare' (lab.two_trials) (did you mean 'reference'?); it takes points (Points3D), reference (Points3D)"
+want="$tmp/typo.yaml:9:7: error: unknown input port 'refrence' of stage 'compare' (lab.two_trials) (did you mean 'reference'?); it takes points (Points3D), reference (Points3D)"
 grep -qxF "$want" "$tmp/typo.err" || { cat "$tmp/typo.err"; fail "expected the line: $want"; }
 echo "PASS: out-of-tree plugin got each trial on its own port; a mistyped port fails at its line"
