@@ -159,8 +159,10 @@ class ConfigReader {
     ref.port = port;
     ref.where = at(v);
     ref.port_where = std::move(port_where);
-    if (ref.stage.empty() || (dot != std::string::npos && ref.source_port.empty()))
+    if (ref.stage.empty() || (dot != std::string::npos && ref.source_port.empty())) {
       sink_.error(ref.where, "'" + text + "' is not a stage input: write a stage id or STAGE.PORT, e.g. 'filter.points'");
+      ref.stage.clear();  // not routed
+    }
     return ref;
   }
 

@@ -28,11 +28,15 @@ class Validator {
 
   SourceLocation at(const Value& v) const { return location_of(v, out_.config.file); }
 
-  SourceLocation param_location(const StageConfig& st, const std::string& param) const {
+  SourceLocation param_location(const StageConfig& st, const std::string& param, const std::string& key = {}) const {
     for (const auto& [name, origin] : st.overridden)
       if (name == param) return {{}, 0, 0, origin};
-    if (const Value* v = st.with.is_map() ? st.with.find(param) : nullptr)
+    if (const Value* v = st.with.is_map() ? st.with.find(param) : nullptr) {
+      // A map parameter's entry: at its key (e.g. the camera name under sync_frames).
+      if (const Value* entry = key.empty() ? nullptr : v->find(key); entry && entry->key_line > 0)
+        return {out_.config.file, entry->key_line, entry->key_column, {}};
       return v->key_line > 0 ? SourceLocation{out_.config.file, v->key_line, v->key_column, {}} : at(*v);
+    }
     return st.with_where;
   }
 
@@ -59,6 +63,7 @@ class Validator {
     check_inputs(stages);
     auto order = topological_order(stages);
     if (sink_.empty()) build_stages(stages);
+    if (sink_.empty()) describe_stages(stages, order);
     sink_.throw_if_any();
     for (auto i : order) out_.stages.push_back(std::move(stages[i]));
   }
@@ -122,7 +127,9 @@ class Validator {
     }
     if (info.needs_model && !out_.config.model)
       sink_.error(st.use_where, "plugin " + info.name + " needs a body model: add 'model: models/<name>.yaml' to the config");
-    vs.params = Params(std::move(values));
+    std::map<std::string, ParamType> declared_types;
+    for (const auto& spec : info.params) declared_types[spec.name] = spec.type;
+    vs.params = Params(std::move(values), std::move(declared_types));
     return vs;
   }
 
@@ -329,6 +336,78 @@ class Validator {
     return order;
   }
 
+  // Passes each stage, in run order, the descriptions of what its inputs will give, and
+  // keeps the descriptions of its outputs for the stages downstream.
+  void describe_stages(const std::vector<ValidatedStage>& stages, const std::vector<std::size_t>& order) {
+    std::map<std::string, OutputDescriptions> described;
+    for (const auto i : order) {
+      const ValidatedStage& vs = stages[i];
+      const PluginInfo& info = vs.plugin->info();
+      InputDescriptions inputs;
+      std::map<std::string, std::vector<std::pair<std::string, DataDescription>>> origin;  // port -> (stage, value)
+      for (const auto& route : vs.routes) {
+        const auto& source = described.at(route.stage);
+        for (const auto& [port, d] : source.items())
+          if (port == route.output_port) {
+            inputs.add(route.input_port, d);
+            origin[route.input_port].emplace_back(route.stage, d);
+          }
+      }
+      OutputDescriptions outputs;
+      try {
+        outputs = vs.stage->describe(inputs);
+      } catch (const InputNameError& e) {
+        report_input_name(vs, e, origin[e.port()], stages);
+      } catch (const ParamTypeError& e) {
+        sink_.error(plugin_bug_location(vs), plugin_bug_message(vs, e));
+      } catch (const ParamError& e) {
+        sink_.error(param_location(*vs.config, e.param(), e.key()),
+                    "parameter '" + e.param() + "' of stage '" + vs.config->id + "' (" + info.name + "): " + e.what());
+      } catch (const std::exception& e) {
+        sink_.error(vs.config->with_where, "stage '" + vs.config->id + "' (" + info.name + ") cannot use its inputs: " + e.what());
+      } catch (...) {
+        sink_.error(vs.config->with_where, "stage '" + vs.config->id + "' (" + info.name + ") threw a non-standard exception in describe()");
+      }
+      // An output port the stage did not describe (or a wrong kind) is unknown downstream.
+      OutputDescriptions complete;
+      for (const auto& spec : info.outputs) {
+        bool any = false;
+        for (const auto& [port, d] : outputs.items())
+          if (port == spec.name && d.kind == spec.kind) {
+            complete.add(port, d);
+            any = true;
+          }
+        if (!any) complete.add(spec.name, DataDescription::unknown(spec.kind));
+      }
+      described.emplace(vs.config->id, std::move(complete));
+    }
+  }
+
+  // A name an input took from its producing stage's parameter is reported at that
+  // parameter's key (a calibration's camera under image_points); else at this stage.
+  void report_input_name(const ValidatedStage& vs, const InputNameError& e,
+                         const std::vector<std::pair<std::string, DataDescription>>& origin,
+                         const std::vector<ValidatedStage>& stages) {
+    const std::string by = "stage '" + vs.config->id + "' (" + vs.plugin->info().name + ")";
+    if (e.index() < origin.size() && !origin[e.index()].second.cameras_param.empty()) {
+      const auto& [source_id, d] = origin[e.index()];
+      for (const auto& src : stages)
+        if (src.config->id == source_id) {
+          sink_.error(param_location(*src.config, d.cameras_param, e.name()),
+                      "parameter '" + d.cameras_param + "' of stage '" + source_id + "' (" + src.plugin->info().name +
+                          "): " + e.what() + " (found by " + by + ")");
+          return;
+        }
+    }
+    sink_.error(vs.config->use_where, by + " cannot use its input '" + e.port() + "': " + e.what());
+  }
+
+  // A plugin's own bug is reported at its library, not at the user's config.
+  static SourceLocation plugin_bug_location(const ValidatedStage& vs) { return {vs.plugin->file, 0, 0, {}}; }
+  static std::string plugin_bug_message(const ValidatedStage& vs, const ParamTypeError& e) {
+    return "plugin " + vs.plugin->info().name + " (stage '" + vs.config->id + "') " + e.what();
+  }
+
   void build_stages(std::vector<ValidatedStage>& stages) {
     for (auto& vs : stages) {
       if (!vs.plugin) continue;
@@ -342,6 +421,8 @@ class Validator {
         }
         auto lib = vs.plugin->library;
         vs.stage = std::shared_ptr<Stage>(built.release(), [lib](Stage* s) { delete s; });
+      } catch (const ParamTypeError& e) {
+        sink_.error(plugin_bug_location(vs), plugin_bug_message(vs, e));
       } catch (const ParamError& e) {
         sink_.error(param_location(*vs.config, e.param()),
                     "parameter '" + e.param() + "' of stage '" + vs.config->id + "' (" + info.name + "): " + e.what());

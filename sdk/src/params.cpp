@@ -76,58 +76,60 @@ const Value& Params::value(const std::string& name) const {
   return it->second;
 }
 
-namespace {
+// A value of another type than the accessor's: the plugin's bug when the declaration says
+// so (the host checked the value against it), else a ParamError about the value.
 template <class F>
-auto checked(const std::string& name, F&& f) -> decltype(f()) {
+auto Params::checked(const std::string& name, const char* requested, F&& f) const -> decltype(f()) {
   try {
     return f();
   } catch (const ParamError&) {
     throw;
   } catch (const Error& e) {
+    auto d = declared_.find(name);
+    if (d != declared_.end() && d->second != ParamType::any) throw ParamTypeError(name, to_string(d->second), requested);
     throw ParamError(name, "parameter '" + name + "': " + e.what());
   }
 }
-}  // namespace
 
-bool Params::boolean(const std::string& n) const { return checked(n, [&] { return value(n).as_bool(); }); }
-std::int64_t Params::integer(const std::string& n) const { return checked(n, [&] { return value(n).as_integer(); }); }
-double Params::number(const std::string& n) const { return checked(n, [&] { return value(n).as_number(); }); }
+bool Params::boolean(const std::string& n) const { return checked(n, "a boolean", [&] { return value(n).as_bool(); }); }
+std::int64_t Params::integer(const std::string& n) const { return checked(n, "an integer", [&] { return value(n).as_integer(); }); }
+double Params::number(const std::string& n) const { return checked(n, "a number", [&] { return value(n).as_number(); }); }
 const std::string& Params::string(const std::string& n) const {
-  return checked(n, [&]() -> const std::string& { return value(n).as_string(); });
+  return checked(n, "a string", [&]() -> const std::string& { return value(n).as_string(); });
 }
 std::filesystem::path Params::path(const std::string& n) const {
-  return checked(n, [&] { return std::filesystem::path(value(n).as_string()); });
+  return checked(n, "a path", [&] { return std::filesystem::path(value(n).as_string()); });
 }
 std::vector<double> Params::number_list(const std::string& n) const {
-  return checked(n, [&] {
+  return checked(n, "a list of numbers", [&] {
     std::vector<double> out;
     for (const auto& v : value(n).as_list()) out.push_back(v.as_number());
     return out;
   });
 }
 std::vector<std::string> Params::string_list(const std::string& n) const {
-  return checked(n, [&] {
+  return checked(n, "a list of strings", [&] {
     std::vector<std::string> out;
     for (const auto& v : value(n).as_list()) out.push_back(v.as_string());
     return out;
   });
 }
 std::vector<std::pair<std::string, double>> Params::number_map(const std::string& n) const {
-  return checked(n, [&] {
+  return checked(n, "a map of numbers", [&] {
     std::vector<std::pair<std::string, double>> out;
     for (const auto& [k, v] : value(n).as_map()) out.emplace_back(k, v.as_number());
     return out;
   });
 }
 std::vector<std::pair<std::string, std::string>> Params::string_map(const std::string& n) const {
-  return checked(n, [&] {
+  return checked(n, "a map of strings", [&] {
     std::vector<std::pair<std::string, std::string>> out;
     for (const auto& [k, v] : value(n).as_map()) out.emplace_back(k, v.as_string());
     return out;
   });
 }
 std::vector<std::pair<std::string, std::filesystem::path>> Params::path_map(const std::string& n) const {
-  return checked(n, [&] {
+  return checked(n, "a map of paths", [&] {
     std::vector<std::pair<std::string, std::filesystem::path>> out;
     for (const auto& [k, v] : value(n).as_map()) out.emplace_back(k, std::filesystem::path(v.as_string()));
     return out;

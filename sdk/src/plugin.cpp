@@ -9,6 +9,8 @@ StageContext::~StageContext() = default;
 Stage::~Stage() = default;
 Plugin::~Plugin() = default;
 
+OutputDescriptions Stage::describe(const InputDescriptions&) const { return {}; }
+
 std::string_view to_string(PluginKind kind) {
   switch (kind) {
     case PluginKind::invalid: return "invalid";

@@ -288,9 +288,11 @@ TEST(DltPipeline, ReconstructRefusesUnsynchronisedInputsAndUnknownWeights) {
               HasSubstr("(reconstruct.dlt) failed: the 2D points are not synchronised: camera 'left' has 100 fps"));
   EXPECT_THAT(r.err, HasSubstr("camera 'right' has 60 fps"));
   EXPECT_THAT(r.err, HasSubstr("put a sync.spline stage between the inputs and reconstruct.dlt"));
+  // A camera the 2D inputs do not have is a config error, found before anything runs.
   r = run_kinelab({"run", cfg, "--out", (dir / "o2").string(), "--set", "recon_csv.weights={left: 1, side: 2}"});
-  EXPECT_EQ(r.exit_code, 1);
-  EXPECT_THAT(r.err, HasSubstr("weights names camera 'side', which is not among the 2D inputs"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("--set recon_csv.weights: error: parameter 'weights' of stage 'recon_csv' "
+                               "(reconstruct.dlt): unknown camera 'side'; the inputs have cameras: left, right, top"));
 }
 
 TEST(DltPipeline, RealCubeThroughCalibrateDlt) {

@@ -33,6 +33,7 @@ host_fixture(fail good good/failing_plugin.cpp)
 host_fixture(picky good good/picky_plugin.cpp)
 host_fixture(two_trials good good/two_trials_plugin.cpp)
 host_fixture(pair good good/pair_source_plugin.cpp)
+host_fixture(buggy good good/buggy_plugin.cpp)
 
 # Broken plugins, one folder each (the duplicate pair shares one).
 host_fixture(wrong_abi wrong_abi broken/wrong_abi_plugin.cpp DEFINES FIXTURE_WRONG_SDK_MAJOR)
@@ -63,7 +64,7 @@ host_test(host_units_test SOURCES sha256_test.cpp yaml_value_test.cpp suggest_te
 host_test(host_plugins_test SOURCES plugin_discovery_test.cpp broken_plugin_test.cpp)
 host_test(host_config_errors_test SOURCES config_error_check.cpp config_schema_errors_test.cpp
                                           config_stage_errors_test.cpp config_graph_errors_test.cpp
-                                          config_ports_errors_test.cpp
+                                          config_ports_errors_test.cpp plugin_bug_test.cpp
                                           cli_usage_errors_test.cpp)
 host_test(host_run_test SOURCES run_record_test.cpp run_output_test.cpp run_failure_test.cpp
                                 run_dataflow_test.cpp)

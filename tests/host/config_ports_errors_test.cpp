@@ -68,9 +68,9 @@ TEST(HostConfigPorts, UnknownOutputPortInTheListForm) {
                                   "stages:\n"
                                   "  - {id: pair, use: fixture.pair}\n"
                                   "  - {id: p, use: fixture.passthrough, inputs: [pair.secnod]}\n",
-                        .errors = {"{file}:5:39: error: stage 'p' (fixture.passthrough) needs input 'points' (Points3D: "
+                        .errors = {"{file}:5:18: error: stage 'p' (fixture.passthrough) needs input 'points' (Points3D: "
                                    "3D landmarks); list a stage that gives Points3D in its inputs",
-                                   "{file}:5:56: error: stage 'pair' (fixture.pair) has no output port 'secnod' (did you "
+                                   "{file}:5:48: error: stage 'pair' (fixture.pair) has no output port 'secnod' (did you "
                                    "mean 'second'?); it gives first (Points3D), second (Points3D)"}});
 }
 

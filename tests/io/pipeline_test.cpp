@@ -47,12 +47,15 @@ TEST(IoPipeline, OtherInputsRun) {
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
 }
 
-TEST(IoPipeline, MissingSyncFrameFailsTheStage) {
+TEST(IoPipeline, MissingSyncFrameIsAConfigError) {
+  // The inputs' cameras are known before the run (input.points2d's `camera`), so a camera
+  // missing from sync_frames fails validation, and nothing runs.
   kinelab::test::TempDir out;
   const auto r = run_kinelab({"run", config("sync_two_cameras.yaml"), "--out", out.path().string(), "--set",
                               "sync.sync_frames={left: 4}"});
-  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
-  EXPECT_NE((r.out + r.err).find("stage 'sync' (sync.spline) failed: camera 'right' has no entry in sync_frames"),
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find("--set sync.sync_frames: error: parameter 'sync_frames' of stage 'sync' (sync.spline): no entry "
+                       "for camera 'right' in sync_frames; the inputs have cameras: left, right"),
             std::string::npos)
       << r.out << r.err;
 }

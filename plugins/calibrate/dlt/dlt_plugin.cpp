@@ -88,6 +88,17 @@ class CalibrateDltStage final : public kinelab::Stage {
     return out;
   }
 
+  // The calibration's cameras are the keys of `image_points`.
+  kinelab::OutputDescriptions describe(const kinelab::InputDescriptions&) const override {
+    std::vector<std::string> cameras;
+    for (const auto& [name, file] : images_) cameras.push_back(name);
+    auto d = kinelab::DataDescription::camera_set(std::move(cameras));
+    d.cameras_param = "image_points";
+    kinelab::OutputDescriptions out;
+    out.add("calibration", std::move(d));
+    return out;
+  }
+
  private:
   std::filesystem::path control_;
   std::vector<std::pair<std::string, std::filesystem::path>> images_;

@@ -66,6 +66,12 @@ class DetectStage final : public kinelab::Stage {
     return out;
   }
 
+  // `landmark` must be in the input points.
+  kinelab::OutputDescriptions describe(const kinelab::InputDescriptions& inputs) const override {
+    kinelab::require_known_name("landmark", s_.landmark, inputs.landmarks("points"), "landmark");
+    return {};
+  }
+
  private:
   DetectSettings s_;
 };
@@ -114,7 +120,8 @@ class DetectPlugin final : public kinelab::Plugin {
     DetectSettings s;
     s.landmark = params.string("landmark");
     if (setup.model && !setup.model->has_landmark(s.landmark))
-      throw kinelab::ParamError("landmark", "landmark '" + s.landmark + "' is not in body model '" + setup.model->name + "'");
+      throw kinelab::ParamError("landmark", "landmark '" + s.landmark + "' is not in body model '" + setup.model->name + "'" +
+                                             kinelab::did_you_mean(s.landmark, setup.model->landmarks));
     s.axis = params.string("axis")[0] - 'X';
     s.rule.height_threshold_m = params.number("height_threshold_m");
     s.rule.velocity_threshold_mps = params.number("velocity_threshold_mps");

@@ -28,6 +28,11 @@ class FillStage final : public kinelab::Stage {
     return out;
   }
 
+  // The filled trajectories keep their landmarks.
+  kinelab::OutputDescriptions describe(const kinelab::InputDescriptions& inputs) const override {
+    return kinelab::OutputDescriptions::same_as(inputs, {"points"});
+  }
+
  private:
   std::int64_t max_gap_;
 };

@@ -25,6 +25,10 @@ class ButterworthStage final : public kinelab::Stage {
  public:
   explicit ButterworthStage(ButterworthSettings settings) : settings_(settings) {}
   kinelab::Outputs run(const kinelab::Inputs& inputs, kinelab::StageContext& ctx) override;
+  /// The filtered data keeps its landmarks and series names.
+  kinelab::OutputDescriptions describe(const kinelab::InputDescriptions& inputs) const override {
+    return kinelab::OutputDescriptions::same_as(inputs, {"points", "series"});
+  }
 
  private:
   ButterworthSettings settings_;

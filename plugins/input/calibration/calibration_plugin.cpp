@@ -69,6 +69,16 @@ class InputCalibrationStage final : public kinelab::Stage {
     return out;
   }
 
+  // The cameras when `cameras` names them; otherwise unknown until the file is read.
+  kinelab::OutputDescriptions describe(const kinelab::InputDescriptions&) const override {
+    kinelab::OutputDescriptions out;
+    if (cameras_.empty()) return out;
+    auto d = kinelab::DataDescription::camera_set(cameras_);
+    d.cameras_param = "cameras";
+    out.add("calibration", std::move(d));
+    return out;
+  }
+
  private:
   void convert_origin(kinelab::CameraSet& set) const {
     if (origin_ == Origin::keep) return;

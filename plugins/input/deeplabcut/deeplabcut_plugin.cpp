@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <memory>
 
+#include <kinelab/io/csv_header.hpp>
 #include <kinelab/io/csv_table.hpp>
 #include <kinelab/kinelab.hpp>
 
@@ -23,6 +24,36 @@ class DeeplabcutStage final : public kinelab::Stage {
  public:
   DeeplabcutStage(std::filesystem::path file, kinelab_deeplabcut::ReadOptions options)
       : file_(std::move(file)), options_(std::move(options)) {}
+
+  // The camera, and the body parts of the file's header rows (read through the same
+  // reader, on the header alone); landmarks unknown when the header cannot be read.
+  kinelab::OutputDescriptions describe(const kinelab::InputDescriptions&) const override {
+    std::optional<std::vector<std::string>> landmarks;
+    if (auto header = kinelab::io::try_read_csv_header(file_, 4)) {
+      auto text_of = [&](std::size_t rows) {
+        std::string text;
+        for (std::size_t r = 0; r < rows && r < header->size(); ++r) {
+          std::string line;
+          for (const auto& cell : (*header)[r]) line += (line.empty() ? "" : ",") + cell;
+          text += line + "\n";
+        }
+        return text;
+      };
+      try {
+        kinelab::io::CsvReadOptions csv;
+        csv.header_rows = kinelab_deeplabcut::count_header_rows(text_of(header->size()), file_.string());
+        kinelab_deeplabcut::ReadReport report;
+        const auto table = kinelab::io::parse_csv(text_of(csv.header_rows), file_.string(), csv);
+        landmarks = kinelab_deeplabcut::read_deeplabcut(table, options_, report).landmarks;
+      } catch (const kinelab::Error&) {
+      }
+    }
+    auto d = kinelab::DataDescription::points2d(options_.camera, std::move(landmarks));
+    d.cameras_param = "camera";
+    kinelab::OutputDescriptions out;
+    out.add("points", std::move(d));
+    return out;
+  }
 
   kinelab::Outputs run(const kinelab::Inputs&, kinelab::StageContext& ctx) override {
     const std::string text = kinelab::io::read_text_file(file_);

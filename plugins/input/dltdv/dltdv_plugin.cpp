@@ -29,6 +29,7 @@
 #include <cmath>
 #include <memory>
 
+#include <kinelab/io/csv_header.hpp>
 #include <kinelab/io/csv_table.hpp>
 #include <kinelab/kinelab.hpp>
 
@@ -42,6 +43,33 @@ class DltdvStage final : public kinelab::Stage {
  public:
   DltdvStage(std::filesystem::path file, kinelab_dltdv::ReadOptions options)
       : file_(std::move(file)), options_(std::move(options)) {}
+
+  // One Points2D per camera of the file's header (names from `cameras` / `landmarks` when
+  // given); unknown when the header cannot be read or does not fit (the run says why).
+  kinelab::OutputDescriptions describe(const kinelab::InputDescriptions&) const override {
+    kinelab::OutputDescriptions out;
+    std::optional<kinelab_dltdv::XyptsLayout> layout;
+    if (auto header = kinelab::io::try_read_csv_header(file_)) {
+      std::string line;
+      for (const auto& cell : header->back()) line += (line.empty() ? "" : ",") + cell;
+      try {
+        layout = kinelab_dltdv::parse_xypts_header(kinelab::io::parse_csv(line + "\n", file_.string()));
+      } catch (const kinelab::Error&) {
+      }
+    }
+    const auto cams = layout ? static_cast<std::size_t>(layout->cameras) : 0;
+    const bool fits = layout && (options_.cameras.empty() || options_.cameras.size() == cams) &&
+                      (options_.landmarks.empty() || options_.landmarks.size() == layout->tracks.size());
+    if (!fits) {
+      out.add("points", kinelab::DataDescription::unknown(kinelab::DataKind::points2d));
+      return out;
+    }
+    for (std::size_t k = 0; k < cams; ++k)
+      out.add("points", kinelab::DataDescription::points2d(
+                            options_.cameras.empty() ? "cam" + std::to_string(k + 1) : options_.cameras[k],
+                            options_.landmarks.empty() ? layout->tracks : options_.landmarks));
+    return out;
+  }
 
   kinelab::Outputs run(const kinelab::Inputs&, kinelab::StageContext& ctx) override {
     kinelab::io::CsvReadOptions csv;

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <memory>
 
+#include <kinelab/io/csv_header.hpp>
 #include <kinelab/io/csv_table.hpp>
 #include <kinelab/kinelab.hpp>
 
@@ -45,6 +46,17 @@ class Points2dStage final : public kinelab::Stage {
                    ", " + std::to_string(digitized) + " digitized points");
     kinelab::Outputs out;
     out.add("points", std::move(points));
+    return out;
+  }
+
+  // The camera, and the landmarks of the file's header (frame,<landmark>_x,<landmark>_y).
+  kinelab::OutputDescriptions describe(const kinelab::InputDescriptions&) const override {
+    std::optional<std::vector<std::string>> landmarks;
+    if (auto header = kinelab::io::try_read_csv_header(file_)) landmarks = kinelab::io::landmarks_of_header(header->back(), "xy");
+    auto d = kinelab::DataDescription::points2d(options_.camera, std::move(landmarks));
+    d.cameras_param = "camera";
+    kinelab::OutputDescriptions out;
+    out.add("points", std::move(d));
     return out;
   }
 

@@ -4,6 +4,7 @@
 // <kinelab/io/points3d_csv.hpp> for how fps is inferred from time_s.
 #include <memory>
 
+#include <kinelab/io/csv_header.hpp>
 #include <kinelab/io/csv_table.hpp>
 #include <kinelab/io/points3d_csv.hpp>
 #include <kinelab/kinelab.hpp>
@@ -30,6 +31,15 @@ class Points3dStage final : public kinelab::Stage {
                    " frames from " + std::to_string(points->first_frame) + ", " + timing);
     kinelab::Outputs out;
     out.add("points", std::move(points));
+    return out;
+  }
+
+  // The landmarks of the file's header (frame,[time_s,]<landmark>_X,_Y,_Z).
+  kinelab::OutputDescriptions describe(const kinelab::InputDescriptions&) const override {
+    std::optional<std::vector<std::string>> landmarks;
+    if (auto header = kinelab::io::try_read_csv_header(file_)) landmarks = kinelab::io::landmarks_of_header(header->back(), "xyz");
+    kinelab::OutputDescriptions out;
+    out.add("points", kinelab::DataDescription::points3d(std::move(landmarks)));
     return out;
   }
 

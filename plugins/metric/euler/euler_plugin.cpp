@@ -91,6 +91,14 @@ class EulerStage final : public kinelab::Stage {
     return outputs;
   }
 
+  // The landmarks of `segment` and `adjacent` must be in the input points.
+  kinelab::OutputDescriptions describe(const kinelab::InputDescriptions& inputs) const override {
+    const auto known = inputs.landmarks("points");
+    for (const auto& [pair, param] : {std::pair{&c_.segment, "segment"}, std::pair{&c_.adjacent, "adjacent"}})
+      for (const auto* l : {&pair->from, &pair->to}) kinelab::require_known_name("landmark", *l, known, param);
+    return {};
+  }
+
  private:
   EulerConfig c_;
 };

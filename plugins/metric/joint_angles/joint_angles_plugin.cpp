@@ -113,6 +113,14 @@ class JointAnglesStage final : public kinelab::Stage {
     return outputs;
   }
 
+  // The landmark of every role the joint uses must be in the input points; a mistake is
+  // reported at its role under `landmarks` (or at `landmarks` for a default role).
+  kinelab::OutputDescriptions describe(const kinelab::InputDescriptions& inputs) const override {
+    const auto known = inputs.landmarks("points");
+    for (const auto& role : c_.used) kinelab::require_known_name("landmark", c_.roles.at(role), known, "landmarks", role);
+    return {};
+  }
+
  private:
   static std::string list(const std::vector<std::string>& names) {
     std::string s;

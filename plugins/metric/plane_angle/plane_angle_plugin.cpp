@@ -70,6 +70,15 @@ class PlaneAngleStage final : public kinelab::Stage {
     return outputs;
   }
 
+  // The landmarks of `segment` must be in the input points.
+  kinelab::OutputDescriptions describe(const kinelab::InputDescriptions& inputs) const override {
+    const auto known = inputs.landmarks("points");
+    for (const auto* l : {&segment_.from, &segment_.to}) kinelab::require_known_name("landmark", *l, known, "segment");
+    kinelab::OutputDescriptions out;
+    out.add("series", kinelab::DataDescription::series_set({{name_, "deg", ""}, {name_ + "_flag", "1", ""}}));
+    return out;
+  }
+
  private:
   km::LandmarkPair segment_;
   km::Plane plane_;

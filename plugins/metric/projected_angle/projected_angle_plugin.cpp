@@ -74,6 +74,16 @@ class ProjectedAngleStage final : public kinelab::Stage {
     return outputs;
   }
 
+  // The landmarks of `a` and `b` must be in the input points.
+  kinelab::OutputDescriptions describe(const kinelab::InputDescriptions& inputs) const override {
+    const auto known = inputs.landmarks("points");
+    for (const auto& [pair, param] : {std::pair{&a_, "a"}, std::pair{&b_, "b"}})
+      for (const auto* l : {&pair->from, &pair->to}) kinelab::require_known_name("landmark", *l, known, param);
+    kinelab::OutputDescriptions out;
+    out.add("series", kinelab::DataDescription::series_set({{name_, "deg", ""}, {name_ + "_flag", "1", ""}}));
+    return out;
+  }
+
  private:
   km::LandmarkPair a_, b_;
   ViewDirection view_;

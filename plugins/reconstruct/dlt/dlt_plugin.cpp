@@ -3,6 +3,7 @@
 // that sees it, with the reprojection residual and the number of cameras used.
 #include <cmath>
 #include <limits>
+#include <algorithm>
 #include <memory>
 #include <sstream>
 #include <unordered_map>
@@ -76,6 +77,46 @@ class ReconstructDltStage final : public kinelab::Stage {
     kinelab::Outputs outputs;
     outputs.add("points", std::shared_ptr<const kinelab::Points3D>(std::move(out)));
     return outputs;
+  }
+
+  // `weights` names cameras of the 2D inputs; the output holds the union of their landmarks.
+  // Every camera of the 2D points needs a calibrated camera of the same name. A calibration
+  // camera no view has is the likely typo (reported where the calibration named it).
+  static void check_calibrated(const kinelab::InputDescriptions& inputs) {
+    const auto views = inputs.cameras("points");
+    const auto calibrated = inputs.cameras("calibration");
+    if (!views || !calibrated) return;
+    auto has = [](const std::vector<std::string>& names, const std::string& n) {
+      return std::find(names.begin(), names.end(), n) != names.end();
+    };
+    std::string list;
+    for (const auto& v : *views) list += (list.empty() ? "" : ", ") + v;
+    for (std::size_t i = 0; i < views->size(); ++i) {
+      if (has(*calibrated, (*views)[i])) continue;
+      for (const auto& c : *calibrated)
+        if (!has(*views, c))
+          throw kinelab::InputNameError("calibration", 0, c,
+                                        "camera '" + c + "' is not among the cameras of the 2D points" +
+                                            kinelab::did_you_mean(c, *views) + "; they are " + list);
+      throw kinelab::InputNameError("points", i, (*views)[i], "camera '" + (*views)[i] + "' has no camera of the same name in the calibration");
+    }
+  }
+
+  kinelab::OutputDescriptions describe(const kinelab::InputDescriptions& inputs) const override {
+    std::vector<std::string> keys;
+    for (const auto& [camera, w] : weights_) keys.push_back(camera);
+    kinelab::require_known_keys("camera", keys, inputs.cameras("points"), "weights", false);
+    check_calibrated(inputs);
+    std::optional<std::vector<std::string>> landmarks = std::vector<std::string>{};
+    for (const auto& d : inputs.port("points")) {
+      if (!d.landmarks) landmarks.reset();
+      if (!landmarks) break;
+      for (const auto& l : *d.landmarks)
+        if (std::find(landmarks->begin(), landmarks->end(), l) == landmarks->end()) landmarks->push_back(l);
+    }
+    kinelab::OutputDescriptions out;
+    out.add("points", kinelab::DataDescription::points3d(std::move(landmarks)));
+    return out;
   }
 
  private:

@@ -107,6 +107,20 @@ class SyncStage final : public kinelab::Stage {
     return out;
   }
 
+  // Every input camera needs a sync frame, and every sync frame an input camera. The
+  // outputs are the same cameras and landmarks on the common time base.
+  kinelab::OutputDescriptions describe(const kinelab::InputDescriptions& inputs) const override {
+    std::vector<std::string> keys;
+    for (const auto& [camera, frame] : sync_frames_) keys.push_back(camera);
+    kinelab::require_known_keys("camera", keys, inputs.cameras("points"), "sync_frames", true);
+    kinelab::OutputDescriptions out;
+    for (auto d : inputs.port("points")) {
+      d.fps = rate_hz_ > 0.0 ? std::optional<double>(rate_hz_) : std::nullopt;
+      out.add("points", std::move(d));
+    }
+    return out;
+  }
+
  private:
   std::vector<std::pair<std::string, double>> sync_frames_;
   double rate_hz_;

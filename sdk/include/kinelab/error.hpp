@@ -5,6 +5,7 @@
 /// The host catches everything at the plugin boundary and converts it to a message that
 /// names the stage id and the plugin while the plugin's library is still loaded.
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 
@@ -20,17 +21,58 @@ class KINELAB_SDK_EXPORT Error : public std::runtime_error {
 };
 
 /// A parameter value a plugin refuses (beyond the declared type and range checks the host
-/// already made). The host reports it at the parameter's line in the config, exit status 2.
+/// already made). The host reports it at the parameter's line in the config, exit status 2;
+/// for a map parameter (e.g. camera -> frame) with a `key`, at that key's line and column.
 class KINELAB_SDK_EXPORT ParamError : public Error {
  public:
   /// `param` is the parameter name as declared, `message` says what is wrong and what to do.
   ParamError(std::string param, const std::string& message);
+  /// Same, about entry `key` of map parameter `param` (e.g. camera 'lfet' of `sync_frames`).
+  ParamError(std::string param, std::string key, const std::string& message);
   ~ParamError() override;
   /// The declared parameter name the error is about.
   const std::string& param() const noexcept { return param_; }
+  /// The map key the error is about; empty when it is about the whole parameter.
+  const std::string& key() const noexcept { return key_; }
 
  private:
   std::string param_;
+  std::string key_;
+};
+
+/// Thrown from Stage::describe(): camera `name` of value `index` on input port `port` does
+/// not fit this stage's other inputs (a calibration naming camera 'lfet' for 2D points of
+/// 'left'). When the producing stage took the name from a parameter (see
+/// DataDescription::cameras_param) the host reports the mistake at that parameter's key;
+/// otherwise at this stage.
+class KINELAB_SDK_EXPORT InputNameError : public Error {
+ public:
+  InputNameError(std::string port, std::size_t index, std::string name, const std::string& message);
+  ~InputNameError() override;
+  const std::string& port() const noexcept { return port_; }
+  std::size_t index() const noexcept { return index_; }
+  const std::string& name() const noexcept { return name_; }
+
+ private:
+  std::string port_;
+  std::size_t index_;
+  std::string name_;
+};
+
+/// A plugin read a parameter as another type than it declared (e.g. Params::number on a
+/// declared string): a bug in the plugin, not in the user's config. Thrown by the Params
+/// accessors; the host names the plugin and its library and asks to report it.
+class KINELAB_SDK_EXPORT ParamTypeError : public Error {
+ public:
+  /// `declared` as in the docs ("string", "map<number>"), `requested` e.g. "a number".
+  ParamTypeError(std::string param, std::string declared, std::string requested);
+  ~ParamTypeError() override;
+  const std::string& param() const noexcept { return param_; }
+  const std::string& declared() const noexcept { return declared_; }
+  const std::string& requested() const noexcept { return requested_; }
+
+ private:
+  std::string param_, declared_, requested_;
 };
 
 /// Bad input data: a malformed file, a missing column, too few points to calibrate...

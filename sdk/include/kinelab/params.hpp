@@ -83,6 +83,11 @@ class KINELAB_SDK_EXPORT Params {
   Params() = default;
   /// Used by the host: `values` already checked against the declarations.
   explicit Params(std::map<std::string, Value> values) : values_(std::move(values)) {}
+  /// Used by the host: also the declared type of every parameter, so that an accessor of
+  /// another type (Params::number on a declared string) throws ParamTypeError, the plugin's
+  /// bug, rather than a ParamError about the user's value.
+  Params(std::map<std::string, Value> values, std::map<std::string, ParamType> declared)
+      : values_(std::move(values)), declared_(std::move(declared)) {}
 
   /// True when the parameter has a value (set or defaulted).
   bool has(const std::string& name) const { return values_.count(name) != 0; }
@@ -102,7 +107,11 @@ class KINELAB_SDK_EXPORT Params {
   const std::map<std::string, Value>& all() const { return values_; }
 
  private:
+  template <class F>
+  auto checked(const std::string& name, const char* requested, F&& f) const -> decltype(f());
+
   std::map<std::string, Value> values_;
+  std::map<std::string, ParamType> declared_;
 };
 
 }  // namespace kinelab

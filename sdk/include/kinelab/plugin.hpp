@@ -18,6 +18,7 @@
 #include "kinelab/abi.hpp"
 #include "kinelab/data.hpp"
 #include "kinelab/data/body_model.hpp"
+#include "kinelab/description.hpp"
 #include "kinelab/error.hpp"
 #include "kinelab/params.hpp"
 #include "kinelab/sdk_export.hpp"
@@ -156,6 +157,13 @@ class KINELAB_SDK_EXPORT Stage {
   /// Runs the stage over its inputs. Throw DataError for bad data; the host reports it with
   /// the stage id and plugin name and stops the run with exit status 1.
   virtual Outputs run(const Inputs& inputs, StageContext& ctx) = 0;
+  /// Called at `validate` time (and before a run), in run order, with what will arrive on
+  /// each input port; returns what this stage will give on its output ports. Check
+  /// parameters against the real inputs here (camera and landmark names) and throw
+  /// ParamError(param, [key,] message) for a mistake: the host reports it at the
+  /// parameter's (or the map key's) line. Read at most a file's header here, never its
+  /// data. The default describes nothing: every output is "unknown" downstream.
+  virtual OutputDescriptions describe(const InputDescriptions& inputs) const;
 };
 
 /// A plugin: a declaration and a factory of stages.

@@ -4,12 +4,23 @@
 #include <limits>
 
 #include "kinelab/error.hpp"
+#include "kinelab/suggest.hpp"
 
 namespace kinelab::math {
+namespace {
+
+std::vector<std::string> segment_names(const BodyModel& model) {
+  std::vector<std::string> names;
+  for (const auto& s : model.segments) names.push_back(s.name);
+  return names;
+}
+
+}  // namespace
 
 void check_model_landmark(const std::string& landmark, const std::string& param, const BodyModel* model) {
   if (model && !model->has_landmark(landmark))
-    throw ParamError(param, "landmark '" + landmark + "' is not in body model '" + model->name + "'");
+    throw ParamError(param, "landmark '" + landmark + "' is not in body model '" + model->name + "'" +
+                                did_you_mean(landmark, model->landmarks));
 }
 
 LandmarkPair parse_landmark_pair(const Value& value, const std::string& param, const BodyModel* model) {
@@ -22,8 +33,8 @@ LandmarkPair parse_landmark_pair(const Value& value, const std::string& param, c
                                   "give a landmark pair [from, to] instead or set model:");
     pair.segment = model->find_segment(name);
     if (!pair.segment)
-      throw ParamError(param, "segment '" + name + "' is not in body model '" + model->name +
-                                  "'; give one of its segments or a landmark pair [from, to]");
+      throw ParamError(param, "segment '" + name + "' is not in body model '" + model->name + "'" +
+                                  did_you_mean(name, segment_names(*model)) + "; give one of its segments or a landmark pair [from, to]");
     pair.from = pair.segment->proximal;
     pair.to = pair.segment->distal;
     pair.label = name;

@@ -1,18 +1,13 @@
 #pragma once
 /// \file
-/// "Did you mean" suggestions for misspelt keys, plugin names, parameters and stage ids.
+/// The host's "did you mean" is the SDK's (<kinelab/suggest.hpp>), so plugins and host
+/// suggest alike.
 
-#include <string>
-#include <vector>
+#include <kinelab/suggest.hpp>
 
 namespace kinelab::host {
 
-/// The candidate closest to `word` by edit distance (an adjacent transposition counts as
-/// one edit), if it is close enough to be a likely
-/// typo (distance <= max(1, length/3)); empty otherwise.
-std::string closest_match(const std::string& word, const std::vector<std::string>& candidates);
-
-/// " (did you mean 'x'?)" or "".
-std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates);
+using kinelab::closest_match;
+using kinelab::did_you_mean;
 
 }  // namespace kinelab::host

@@ -1,9 +1,9 @@
-#include "kinelab/host/suggest.hpp"
+#include "kinelab/suggest.hpp"
 
 #include <algorithm>
 #include <cctype>
 
-namespace kinelab::host {
+namespace kinelab {
 namespace {
 
 char lower(char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); }
@@ -47,4 +47,4 @@ std::string did_you_mean(const std::string& word, const std::vector<std::string>
   return m.empty() ? std::string() : " (did you mean '" + m + "'?)";
 }
 
-}  // namespace kinelab::host
+}  // namespace kinelab

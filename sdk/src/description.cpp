@@ -1,0 +1,119 @@
+#include "kinelab/description.hpp"
+
+#include <algorithm>
+
+#include "kinelab/error.hpp"
+#include "kinelab/suggest.hpp"
+
+namespace kinelab {
+
+DataDescription DataDescription::unknown(DataKind kind) {
+  DataDescription d;
+  d.kind = kind;
+  return d;
+}
+
+DataDescription DataDescription::points2d(std::string camera, std::optional<Names> landmarks) {
+  DataDescription d = unknown(DataKind::points2d);
+  d.cameras = Names{std::move(camera)};
+  d.landmarks = std::move(landmarks);
+  return d;
+}
+
+DataDescription DataDescription::points3d(std::optional<Names> landmarks) {
+  DataDescription d = unknown(DataKind::points3d);
+  d.landmarks = std::move(landmarks);
+  return d;
+}
+
+DataDescription DataDescription::camera_set(Names cameras) {
+  DataDescription d = unknown(DataKind::camera_set);
+  d.cameras = std::move(cameras);
+  return d;
+}
+
+DataDescription DataDescription::series_set(std::vector<SeriesInfo> series) {
+  DataDescription d = unknown(DataKind::series);
+  d.series = std::move(series);
+  return d;
+}
+
+const std::vector<DataDescription>& InputDescriptions::port(std::string_view name) const {
+  static const std::vector<DataDescription> empty;
+  for (const auto& [n, v] : ports_)
+    if (n == name) return v;
+  return empty;
+}
+
+std::optional<std::vector<std::string>> InputDescriptions::cameras(std::string_view name) const {
+  const auto& values = port(name);
+  if (values.empty()) return std::nullopt;
+  std::vector<std::string> out;
+  for (const auto& d : values) {
+    if (!d.cameras) return std::nullopt;
+    for (const auto& c : *d.cameras)
+      if (std::find(out.begin(), out.end(), c) == out.end()) out.push_back(c);
+  }
+  return out;
+}
+
+std::optional<std::vector<std::string>> InputDescriptions::landmarks(std::string_view name) const {
+  const auto& values = port(name);
+  if (values.empty()) return std::nullopt;
+  for (const auto& d : values)
+    if (!d.landmarks) return std::nullopt;
+  std::vector<std::string> out;
+  for (const auto& l : *values.front().landmarks)
+    if (std::all_of(values.begin(), values.end(), [&](const DataDescription& d) {
+          return std::find(d.landmarks->begin(), d.landmarks->end(), l) != d.landmarks->end();
+        }))
+      out.push_back(l);
+  return out;
+}
+
+void InputDescriptions::add(const std::string& port, DataDescription description) {
+  for (auto& [n, v] : ports_)
+    if (n == port) {
+      v.push_back(std::move(description));
+      return;
+    }
+  ports_.emplace_back(port, std::vector<DataDescription>{std::move(description)});
+}
+
+void OutputDescriptions::add(const std::string& port, DataDescription description) {
+  items_.emplace_back(port, std::move(description));
+}
+
+OutputDescriptions OutputDescriptions::same_as(const InputDescriptions& inputs, const std::vector<std::string>& ports) {
+  OutputDescriptions out;
+  for (const auto& port : ports)
+    for (const auto& d : inputs.port(port)) out.add(port, d);
+  return out;
+}
+
+void require_known_name(std::string_view what, const std::string& name,
+                        const std::optional<std::vector<std::string>>& known, const std::string& param,
+                        const std::string& key) {
+  if (!known || std::find(known->begin(), known->end(), name) != known->end()) return;
+  std::string list;
+  for (const auto& k : *known) list += (list.empty() ? "" : ", ") + k;
+  const std::string w(what);
+  throw ParamError(param, key,
+                   "unknown " + w + " '" + name + "'" + did_you_mean(name, *known) +
+                       (known->empty() ? "; the inputs have no " + w + "s" : "; the inputs have " + w + "s: " + list));
+}
+
+void require_known_keys(std::string_view what, const std::vector<std::string>& keys,
+                        const std::optional<std::vector<std::string>>& known, const std::string& param, bool every) {
+  if (!known) return;
+  for (const auto& k : keys) require_known_name(what, k, known, param, k);
+  if (!every) return;
+  std::string list;
+  for (const auto& k : *known) list += (list.empty() ? "" : ", ") + k;
+  for (const auto& k : *known)
+    if (std::find(keys.begin(), keys.end(), k) == keys.end())
+      throw ParamError(param, "no entry for " + std::string(what) + " '" + k + "' in " + param + "; the inputs have " +
+                                  std::string(what) + "s: " + list);
+}
+
+}  // namespace kinelab
