@@ -17,10 +17,11 @@ TEST(HostRegistry, LoadsEveryGoodFixture) {
   PluginRegistry registry;
   registry.scan({th::fixture_dir("good"), SearchOrigin::command_line});
   EXPECT_TRUE(registry.refused().empty()) << registry.refused().front().text();
-  const std::vector<std::string> expected{"fixture.calibration", "fixture.events",   "fixture.exporter",
-                                          "fixture.fail",        "fixture.metric",   "fixture.passthrough",
-                                          "fixture.picky",       "fixture.points2d", "fixture.points3d",
-                                          "fixture.reconstruct", "fixture.renderer", "fixture.sync"};
+  const std::vector<std::string> expected{"fixture.buggy",    "fixture.calibration", "fixture.events",
+                                          "fixture.exporter", "fixture.fail",        "fixture.metric",
+                                          "fixture.pair",     "fixture.passthrough", "fixture.picky",
+                                          "fixture.points2d", "fixture.points3d",    "fixture.reconstruct",
+                                          "fixture.renderer", "fixture.sync",        "fixture.two_trials"};
   EXPECT_EQ(registry.names(), expected);
   const auto* p = registry.find("fixture.points3d");
   ASSERT_NE(p, nullptr);

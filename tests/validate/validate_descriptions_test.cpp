@@ -188,4 +188,19 @@ TEST(ValidateDescriptions, LandmarkTyposInMetricsWithAndWithoutAModel) {
   }
 }
 
+TEST(ValidateDescriptions, CamerasFromADltdvHeaderAndADeepLabCutStage) {
+  // input.dltdv without `cameras` names the cameras of its header cam1, cam2 (the file has
+  // two); input.deeplabcut's camera is its `camera`.
+  const std::string io = std::string(KINELAB_SOURCE_DIR) + "/tests/io/data/";
+  const std::string config = "kinelab: 1\nname: typo\nstages:\n"
+                             "  - {id: dltdv, use: input.dltdv, with: {file: " + io + "dltdv_xypts.csv, fps: 60}}\n"
+                             "  - {id: dlc, use: input.deeplabcut, with: {file: " + io +
+                             "deeplabcut_single.csv, camera: front, fps: 120}}\n"
+                             "  - {id: sync, use: sync.spline, inputs: [dltdv, dlc], with: {sync_frames: {cam1: 1, cam2: 1, "
+                             "frnot: 0}}}\n";
+  expect_validate_error(config, at(config, 6, "frnot") +
+                                    ": error: parameter 'sync_frames' of stage 'sync' (sync.spline): unknown camera "
+                                    "'frnot' (did you mean 'front'?); the inputs have cameras: cam1, cam2, front");
+}
+
 }  // namespace
