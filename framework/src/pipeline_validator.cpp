@@ -5,6 +5,7 @@
 #include <set>
 
 #include "kinelab/host/body_model_loader.hpp"
+#include "kinelab/host/input_routing.hpp"
 #include "kinelab/host/param_checker.hpp"
 #include "kinelab/host/suggest.hpp"
 #include "kinelab/host/yaml_value.hpp"
@@ -12,27 +13,21 @@
 namespace kinelab::host {
 namespace {
 
-std::string ports_text(const std::vector<PortSpec>& ports) {
-  if (ports.empty()) return "no inputs";
-  std::string s;
-  for (const auto& p : ports) {
-    s += (s.empty() ? "" : ", ") + p.name + " (" + std::string(to_string(p.kind)) +
-         (p.count == Multiplicity::many ? ", many" : p.count == Multiplicity::optional ? ", optional" : "") + ")";
-  }
-  return s;
-}
-
 class Validator {
  public:
   Validator(ValidatedPipeline& out, const PluginRegistry& registry) : out_(out), registry_(registry) {}
 
   SourceLocation at(const Value& v) const { return location_of(v, out_.config.file); }
 
-  SourceLocation param_location(const StageConfig& st, const std::string& param) const {
+  SourceLocation param_location(const StageConfig& st, const std::string& param, const std::string& key = {}) const {
     for (const auto& [name, origin] : st.overridden)
       if (name == param) return {{}, 0, 0, origin};
-    if (const Value* v = st.with.is_map() ? st.with.find(param) : nullptr)
+    if (const Value* v = st.with.is_map() ? st.with.find(param) : nullptr) {
+      // A map parameter's entry: at its key (e.g. the camera name under sync_frames).
+      if (const Value* entry = key.empty() ? nullptr : v->find(key); entry && entry->key_line > 0)
+        return {out_.config.file, entry->key_line, entry->key_column, {}};
       return v->key_line > 0 ? SourceLocation{out_.config.file, v->key_line, v->key_column, {}} : at(*v);
+    }
     return st.with_where;
   }
 
@@ -56,9 +51,10 @@ class Validator {
     }
     std::vector<ValidatedStage> stages;
     for (const auto& st : out_.config.stages) stages.push_back(check_stage(st));
-    check_inputs(stages);
+    route_inputs(stages, sink_);
     auto order = topological_order(stages);
     if (sink_.empty()) build_stages(stages);
+    if (sink_.empty()) describe_stages(stages, order);
     sink_.throw_if_any();
     for (auto i : order) out_.stages.push_back(std::move(stages[i]));
   }
@@ -101,7 +97,9 @@ class Validator {
     std::map<std::string, Value> values = std::move(checked.values);
     if (info.needs_model && !out_.config.model)
       sink_.error(st.use_where, "plugin " + info.name + " needs a body model: add 'model: models/<name>.yaml' to the config");
-    vs.params = Params(std::move(values));
+    std::map<std::string, ParamType> declared_types;
+    for (const auto& spec : info.params) declared_types[spec.name] = spec.type;
+    vs.params = Params(std::move(values), std::move(declared_types));
     return vs;
   }
 
@@ -115,74 +113,6 @@ class Validator {
     if (spec.type == ParamType::path) out_.input_files.emplace_back(v.as_string());
     if (spec.type == ParamType::path_map)
       for (const auto& [k, e] : v.as_map()) out_.input_files.emplace_back(e.as_string());
-  }
-
-  void check_inputs(std::vector<ValidatedStage>& stages) {
-    std::vector<std::string> ids;
-    for (const auto& s : stages) ids.push_back(s.config->id);
-    auto index_of = [&](const std::string& id) -> int {
-      for (std::size_t i = 0; i < stages.size(); ++i)
-        if (stages[i].config->id == id) return static_cast<int>(i);
-      return -1;
-    };
-    for (auto& target : stages) {
-      const StageConfig& st = *target.config;
-      std::map<std::string, int> arriving;  // input port -> number of values (2 = "more than one")
-      std::set<std::string> seen_refs;
-      for (const auto& ref : st.inputs) {
-        if (!seen_refs.insert(ref.stage).second) {
-          sink_.error(ref.where, "stage '" + ref.stage + "' is listed twice in the inputs of '" + st.id + "'");
-          continue;
-        }
-        const int src = index_of(ref.stage);
-        if (src < 0) {
-          sink_.error(ref.where, "unknown stage '" + ref.stage + "' in the inputs of '" + st.id + "'" +
-                                     did_you_mean(ref.stage, ids));
-          continue;
-        }
-        if (ref.stage == st.id) {
-          sink_.error(ref.where, "stage '" + st.id + "' lists itself as an input (a cycle)");
-          continue;
-        }
-        if (!target.plugin || !stages[src].plugin) continue;
-        const PluginInfo& tinfo = target.plugin->info();
-        const PluginInfo& sinfo = stages[src].plugin->info();
-        if (sinfo.outputs.empty()) {
-          sink_.error(ref.where, "stage '" + ref.stage + "' (" + sinfo.name + ") gives no data, so it cannot be an input of '" + st.id + "'");
-          continue;
-        }
-        for (const auto& out_port : sinfo.outputs) {
-          auto in_port = std::find_if(tinfo.inputs.begin(), tinfo.inputs.end(),
-                                      [&](const PortSpec& p) { return p.kind == out_port.kind; });
-          if (in_port == tinfo.inputs.end()) {
-            // A source may give several kinds; it is an error only when none of them fits.
-            const bool any_fits = std::any_of(sinfo.outputs.begin(), sinfo.outputs.end(), [&](const PortSpec& o) {
-              return std::any_of(tinfo.inputs.begin(), tinfo.inputs.end(), [&](const PortSpec& i) { return i.kind == o.kind; });
-            });
-            if (!any_fits) {
-              sink_.error(ref.where, "stage '" + ref.stage + "' (" + sinfo.name + ") gives " + ports_text(sinfo.outputs) +
-                                         ", but " + tinfo.name + " takes " + ports_text(tinfo.inputs));
-              break;
-            }
-            continue;
-          }
-          target.port_for_kind[out_port.kind] = in_port->name;
-          arriving[in_port->name] += out_port.count == Multiplicity::many ? 2 : 1;
-        }
-      }
-      if (!target.plugin) continue;
-      for (const auto& port : target.plugin->info().inputs) {
-        const int n = arriving.count(port.name) ? arriving[port.name] : 0;
-        if (port.count == Multiplicity::one && n == 0)
-          sink_.error(st.use_where, "stage '" + st.id + "' (" + target.plugin->info().name + ") needs input '" + port.name +
-                                        "' (" + std::string(to_string(port.kind)) + ": " + port.doc +
-                                        "); list a stage that gives " + std::string(to_string(port.kind)) + " in its inputs");
-        if ((port.count == Multiplicity::one || port.count == Multiplicity::optional) && n > 1)
-          sink_.error(st.use_where, "stage '" + st.id + "' (" + target.plugin->info().name + ") takes one " +
-                                        std::string(to_string(port.kind)) + " on input '" + port.name +
-                                        "', but its inputs give more than one");
-      }
-    }
   }
 
   std::vector<std::size_t> topological_order(const std::vector<ValidatedStage>& stages) {
@@ -220,6 +150,78 @@ class Validator {
     return order;
   }
 
+  // Passes each stage, in run order, the descriptions of what its inputs will give, and
+  // keeps the descriptions of its outputs for the stages downstream.
+  void describe_stages(const std::vector<ValidatedStage>& stages, const std::vector<std::size_t>& order) {
+    std::map<std::string, OutputDescriptions> described;
+    for (const auto i : order) {
+      const ValidatedStage& vs = stages[i];
+      const PluginInfo& info = vs.plugin->info();
+      InputDescriptions inputs;
+      std::map<std::string, std::vector<std::pair<std::string, DataDescription>>> origin;  // port -> (stage, value)
+      for (const auto& route : vs.routes) {
+        const auto& source = described.at(route.stage);
+        for (const auto& [port, d] : source.items())
+          if (port == route.output_port) {
+            inputs.add(route.input_port, d);
+            origin[route.input_port].emplace_back(route.stage, d);
+          }
+      }
+      OutputDescriptions outputs;
+      try {
+        outputs = vs.stage->describe(inputs);
+      } catch (const InputNameError& e) {
+        report_input_name(vs, e, origin[e.port()], stages);
+      } catch (const ParamTypeError& e) {
+        sink_.error(plugin_bug_location(vs), plugin_bug_message(vs, e));
+      } catch (const ParamError& e) {
+        sink_.error(param_location(*vs.config, e.param(), e.key()),
+                    "parameter '" + e.param() + "' of stage '" + vs.config->id + "' (" + info.name + "): " + e.what());
+      } catch (const std::exception& e) {
+        sink_.error(vs.config->with_where, "stage '" + vs.config->id + "' (" + info.name + ") cannot use its inputs: " + e.what());
+      } catch (...) {
+        sink_.error(vs.config->with_where, "stage '" + vs.config->id + "' (" + info.name + ") threw a non-standard exception in describe()");
+      }
+      // An output port the stage did not describe (or a wrong kind) is unknown downstream.
+      OutputDescriptions complete;
+      for (const auto& spec : info.outputs) {
+        bool any = false;
+        for (const auto& [port, d] : outputs.items())
+          if (port == spec.name && d.kind == spec.kind) {
+            complete.add(port, d);
+            any = true;
+          }
+        if (!any) complete.add(spec.name, DataDescription::unknown(spec.kind));
+      }
+      described.emplace(vs.config->id, std::move(complete));
+    }
+  }
+
+  // A name an input took from its producing stage's parameter is reported at that
+  // parameter's key (a calibration's camera under image_points); else at this stage.
+  void report_input_name(const ValidatedStage& vs, const InputNameError& e,
+                         const std::vector<std::pair<std::string, DataDescription>>& origin,
+                         const std::vector<ValidatedStage>& stages) {
+    const std::string by = "stage '" + vs.config->id + "' (" + vs.plugin->info().name + ")";
+    if (e.index() < origin.size() && !origin[e.index()].second.cameras_param.empty()) {
+      const auto& [source_id, d] = origin[e.index()];
+      for (const auto& src : stages)
+        if (src.config->id == source_id) {
+          sink_.error(param_location(*src.config, d.cameras_param, e.name()),
+                      "parameter '" + d.cameras_param + "' of stage '" + source_id + "' (" + src.plugin->info().name +
+                          "): " + e.what() + " (found by " + by + ")");
+          return;
+        }
+    }
+    sink_.error(vs.config->use_where, by + " cannot use its input '" + e.port() + "': " + e.what());
+  }
+
+  // A plugin's own bug is reported at its library, not at the user's config.
+  static SourceLocation plugin_bug_location(const ValidatedStage& vs) { return {vs.plugin->file, 0, 0, {}}; }
+  static std::string plugin_bug_message(const ValidatedStage& vs, const ParamTypeError& e) {
+    return "plugin " + vs.plugin->info().name + " (stage '" + vs.config->id + "') " + e.what();
+  }
+
   void build_stages(std::vector<ValidatedStage>& stages) {
     for (auto& vs : stages) {
       if (!vs.plugin) continue;
@@ -233,8 +235,10 @@ class Validator {
         }
         auto lib = vs.plugin->library;
         vs.stage = std::shared_ptr<Stage>(built.release(), [lib](Stage* s) { delete s; });
+      } catch (const ParamTypeError& e) {
+        sink_.error(plugin_bug_location(vs), plugin_bug_message(vs, e));
       } catch (const ParamError& e) {
-        sink_.error(param_location(*vs.config, e.param()),
+        sink_.error(param_location(*vs.config, e.param(), e.key()),
                     "parameter '" + e.param() + "' of stage '" + vs.config->id + "' (" + info.name + "): " + e.what());
       } catch (const std::exception& e) {
         sink_.error(vs.config->with_where, "stage '" + vs.config->id + "' (" + info.name + ") refused its parameters: " + e.what());

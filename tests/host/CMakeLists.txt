@@ -38,6 +38,9 @@ find_package(VTK REQUIRED COMPONENTS CommonCore)
 find_package(Qt5 REQUIRED COMPONENTS Core Widgets)
 host_fixture(vtk_points good good/vtk_points_plugin.cpp LIBRARIES VTK::CommonCore)
 host_fixture(qt_text good good/qt_text_plugin.cpp LIBRARIES Qt5::Widgets Qt5::Core)
+host_fixture(two_trials good good/two_trials_plugin.cpp)
+host_fixture(pair good good/pair_source_plugin.cpp)
+host_fixture(buggy good good/buggy_plugin.cpp)
 
 # Broken plugins, one folder each (the duplicate pair shares one).
 host_fixture(wrong_abi wrong_abi broken/wrong_abi_plugin.cpp DEFINES FIXTURE_WRONG_SDK_MAJOR)
@@ -71,6 +74,7 @@ host_test(host_plugins_test SOURCES plugin_discovery_test.cpp broken_plugin_test
 target_compile_definitions(host_plugins_test PRIVATE KINELAB_BUNDLE_DIR="${KINELAB_PLUGIN_OUTPUT_DIR}")
 host_test(host_config_errors_test SOURCES config_error_check.cpp config_schema_errors_test.cpp
                                           config_stage_errors_test.cpp config_graph_errors_test.cpp
+                                          config_ports_errors_test.cpp plugin_bug_test.cpp
                                           cli_usage_errors_test.cpp)
 host_test(host_run_test SOURCES run_record_test.cpp run_output_test.cpp run_failure_test.cpp
                                 run_dataflow_test.cpp)
@@ -86,3 +90,12 @@ add_test(NAME HostSdkPackage.InstallBuildAndRunExample
                  $<TARGET_FILE:kinelab> ${_fixtures}/good ${KINELAB_PYTHON}
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(HostSdkPackage.InstallBuildAndRunExample PROPERTIES TIMEOUT 240)
+
+# Named input ports with an out-of-tree plugin built against the installed SDK
+# (tests/host/out_of_tree_ports_test.sh, plugin in tests/host/out_of_tree/two_trials).
+add_test(NAME HostOutOfTreePorts.EachTrialOnItsOwnPort
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree_ports_test.sh
+                 ${CMAKE_COMMAND} ${KINELAB_NINJA} ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                 $<TARGET_FILE:kinelab> ${_fixtures}/good
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(HostOutOfTreePorts.EachTrialOnItsOwnPort PROPERTIES TIMEOUT 240)
