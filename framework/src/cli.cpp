@@ -1,5 +1,9 @@
 #include "kinelab/host/cli.hpp"
 
+#include <unistd.h>
+
+#include <cstdio>
+#include <initializer_list>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -11,6 +15,7 @@
 #include <spdlog/spdlog.h>
 
 #include <kinelab/abi.hpp>
+#include <kinelab/number_text.hpp>
 
 #include "kinelab/host/config_error.hpp"
 #include "kinelab/host/output_folder.hpp"
@@ -20,6 +25,7 @@
 #include "kinelab/host/plugin_describer.hpp"
 #include "kinelab/host/plugin_registry.hpp"
 #include "kinelab/host/run_record.hpp"
+#include "kinelab/host/stop_signal.hpp"
 #include "kinelab/host/suggest.hpp"
 
 namespace kinelab::host {
@@ -51,7 +57,8 @@ in the folders of KINELAB_PLUGIN_PATH (colon-separated), in a config's
 plugin_paths: (relative to the config file) and in --plugin-path folders.
 Nothing is loaded from the current folder implicitly.
 
-Exit status: 0 success, 1 a stage failed, 2 usage or config error.
+Exit status: 0 success, 1 a stage failed, 2 usage or config error,
+130 interrupted (Ctrl-C or SIGTERM).
 Documentation: docs/ (config schema, plugin reference, writing a plugin).
 )";
 
@@ -60,7 +67,10 @@ constexpr const char* kRunHelp = R"(Usage: kinelab run CONFIG [options]
 Checks CONFIG completely (as 'validate' does), then runs its stages in order.
 Every file is written atomically (temporary file, then rename) into the output
 folder, with run.json (versions, config hash, stages with timings, artifacts)
-and run.log. A stage may not write over an input of the run.
+and run.log. A stage may not write over an input of the run. A stage's progress
+shows as one updating line on a terminal, as a log line every few seconds otherwise.
+Ctrl-C (or SIGTERM) asks the running stage to stop: no further stage runs, no
+temporary file is left, run.json says "interrupted"; a second Ctrl-C ends at once.
 
 Options:
   --out DIR                 output folder (default: out/<name>/ in the current folder)
@@ -72,7 +82,7 @@ Options:
   --verbose                 debug messages too
   -h, --help                this help
 
-Exit status: 0 success, 1 a stage failed, 2 usage or config error.
+Exit status: 0 success, 1 a stage failed, 2 usage or config error, 130 interrupted.
 )";
 
 constexpr const char* kValidateHelp = R"(Usage: kinelab validate CONFIG [options]
@@ -178,17 +188,28 @@ Args parse_args(int argc, char** argv) {
   return a;
 }
 
-// The log goes to the terminal and, in full, to run.log. The run.log copy grows with what is
-// logged (a preallocated ring would cost tens of MB before the first stage runs).
-std::shared_ptr<spdlog::logger> make_logger(const Args& a, std::ostringstream& log_text) {
+/// The run's loggers: `log` writes to the terminal and to run.log, `file_log` to run.log only.
+struct RunLoggers {
+  std::shared_ptr<spdlog::logger> log;
+  std::shared_ptr<spdlog::logger> file_log;
+};
+
+// The log goes to the terminal and, in full, to run.log. The run.log copy is kept in memory
+// and grows with what is logged (a preallocated ring would cost tens of MB before the first
+// stage runs); it is written when the run ends.
+RunLoggers make_loggers(const Args& a, std::ostringstream& log_text) {
   auto console = std::make_shared<spdlog::sinks::stderr_color_sink_mt>();
   console->set_level(a.quiet ? spdlog::level::warn : a.verbose ? spdlog::level::debug : spdlog::level::info);
   auto file_copy = std::make_shared<spdlog::sinks::ostream_sink_mt>(log_text);
   file_copy->set_level(spdlog::level::debug);
-  auto log = std::make_shared<spdlog::logger>("kinelab", spdlog::sinks_init_list{console, file_copy});
-  log->set_level(spdlog::level::debug);
-  log->set_pattern("[%H:%M:%S.%e] [%^%l%$] %v");
-  return log;
+  RunLoggers l;
+  l.log = std::make_shared<spdlog::logger>("kinelab", spdlog::sinks_init_list{console, file_copy});
+  l.file_log = std::make_shared<spdlog::logger>("kinelab-file", file_copy);
+  for (const auto& logger : {l.log, l.file_log}) {
+    logger->set_level(spdlog::level::debug);
+    logger->set_pattern("[%H:%M:%S.%e] [%^%l%$] %v");
+  }
+  return l;
 }
 
 void scan_all(PluginRegistry& registry, const Args& a, const std::vector<std::filesystem::path>& config_paths) {
@@ -241,7 +262,8 @@ int cmd_validate(const Args& a) {
 int cmd_run(const Args& a) {
   PluginRegistry registry;
   std::ostringstream log_text;
-  auto log = make_logger(a, log_text);
+  const RunLoggers loggers = make_loggers(a, log_text);
+  const auto& log = loggers.log;
   auto pipeline = load_and_validate(a, registry);
   if (!pipeline) return kExitUsage;
   const std::filesystem::path out_dir = a.out ? std::filesystem::path(*a.out) : std::filesystem::path("out") / pipeline->config.name;
@@ -257,9 +279,19 @@ int cmd_run(const Args& a) {
     return kExitUsage;
   }
   const auto started = utc_now();
+  for (const auto& stale : out->stale_temp_files_removed())
+    log->info("removed {}, a temporary file an interrupted run left", stale.string());
   log->info("running {} ({} stages) into {}", pipeline->config.file.string(), pipeline->stages.size(), out->dir().string());
-  RunResult result = run_pipeline(*pipeline, *out, RunOptions{a.threads}, log);
-  if (!result.ok) log->error("{}", result.error);
+  install_stop_handlers();
+  RunOptions options;
+  options.threads = a.threads;
+  // One updating progress line on a terminal; periodic log lines in a pipe or file.
+  options.progress.terminal = ::isatty(STDERR_FILENO) && !a.quiet ? stderr : nullptr;
+  options.progress.log = log;
+  options.progress.file_log = loggers.file_log;
+  RunResult result = run_pipeline(*pipeline, *out, options, log);
+  // The terminal gets the error once, below; run.log gets it here.
+  if (!result.ok) loggers.file_log->error("{}", result.error);
   try {
     log->flush();
     const std::string text = log_text.str();
@@ -269,11 +301,15 @@ int cmd_run(const Args& a) {
     std::cerr << "kinelab: error: cannot write run.json: " << e.what() << "\n";
     return kExitStageFailed;
   }
+  if (result.interrupted) {
+    std::cerr << "kinelab: " << result.error << "; partial results and run.json in " << out->dir().string() << "\n";
+    return kExitInterrupted;
+  }
   if (!result.ok) {
     std::cerr << "kinelab: error: " << result.error << "\n";
     return kExitStageFailed;
   }
-  std::cout << "done in " << result.duration_s << " s; results in " << out->dir().string() << "\n";
+  std::cout << "done in " << fixed_text(result.duration_s, 3) << " s; results in " << out->dir().string() << "\n";
   for (const auto& art : out->artifacts()) std::cout << "  " << art.path.string() << "\n";
   std::cout << "  run.json\n";
   return kExitOk;

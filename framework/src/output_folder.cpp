@@ -1,24 +1,43 @@
 #include "kinelab/host/output_folder.hpp"
 
+#include <signal.h>
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
 #include <fstream>
 #include <optional>
 #include <ostream>
+#include <regex>
 
 #include <kinelab/error.hpp>
 
 #include "kinelab/host/hashing_file_buf.hpp"
+#include "kinelab/host/pending_temp_files.hpp"
 #include "kinelab/host/sha256.hpp"
 
 namespace kinelab::host {
 namespace {
 
+// Temporary names: ".<final name>.tmp-<pid>-<n>", hidden and never a final name.
 std::filesystem::path temp_beside(const std::filesystem::path& target) {
   static std::atomic<unsigned> counter{0};
   return target.parent_path() /
          ("." + target.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+}
+
+// The process that wrote a temporary file of temp_beside's form, or 0 for another name.
+long temp_owner(const std::string& file_name) {
+  static const std::regex temp_re(R"(\..+\.tmp-([0-9]{1,9})-[0-9]+)");
+  std::smatch m;
+  if (!std::regex_match(file_name, m, temp_re)) return 0;
+  return std::stol(m[1].str());
+}
+
+// A temporary file is stale when the process that wrote it is gone (a run that ended
+// abruptly: a second Ctrl-C, SIGKILL, a crash). A live writer's files are left alone.
+bool owner_is_gone(long pid) {
+  return pid > 0 && pid != ::getpid() && ::kill(static_cast<pid_t>(pid), 0) == -1 && errno == ESRCH;
 }
 
 void commit(const std::filesystem::path& temp, const std::filesystem::path& target) {
@@ -34,6 +53,7 @@ void commit(const std::filesystem::path& temp, const std::filesystem::path& targ
 
 void write_file_atomically(const std::filesystem::path& file, const std::string& text) {
   const auto temp = temp_beside(file);
+  const PendingTempFile pending(temp);
   {
     std::ofstream out(temp, std::ios::binary | std::ios::trunc);
     out << text;
@@ -54,6 +74,19 @@ OutputFolder::OutputFolder(std::filesystem::path dir, std::vector<std::filesyste
     throw Error("cannot create the output folder " + dir.string() + (ec ? ": " + ec.message() : ""));
   dir_ = std::filesystem::canonical(dir);
   for (auto& i : inputs) inputs_.push_back(std::filesystem::weakly_canonical(i, ec));
+  sweep_stale_temp_files();
+}
+
+void OutputFolder::sweep_stale_temp_files() {
+  std::error_code ec;
+  std::vector<std::filesystem::path> stale;
+  for (auto it = std::filesystem::recursive_directory_iterator(dir_, ec);
+       !ec && it != std::filesystem::recursive_directory_iterator(); it.increment(ec)) {
+    if (!it->is_regular_file(ec)) continue;
+    if (owner_is_gone(temp_owner(it->path().filename().string()))) stale.push_back(it->path());
+  }
+  for (const auto& file : stale)
+    if (std::filesystem::remove(file, ec)) stale_removed_.push_back(std::filesystem::relative(file, dir_, ec));
 }
 
 std::filesystem::path OutputFolder::target_for(const std::string& relative_name) const {
@@ -99,6 +132,7 @@ std::filesystem::path OutputFolder::write_temp_then_commit(
   std::error_code ec;
   std::filesystem::create_directories(target.parent_path(), ec);
   const auto temp = temp_beside(target);
+  const PendingTempFile pending(temp);
   try {
     writer(temp);
   } catch (...) {

@@ -1,18 +1,32 @@
 #include "kinelab/host/pipeline_runner.hpp"
 
+#include <cxxabi.h>
+
 #include <chrono>
+#include <cstdlib>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <thread>
+#include <typeinfo>
+
+#include <kinelab/number_text.hpp>
+
+#include "kinelab/host/display.hpp"
+#include "kinelab/host/progress_reporter.hpp"
+#include "kinelab/host/stop_signal.hpp"
 
 namespace kinelab::host {
 namespace {
 
-/// The host's Logger for one stage: messages go to the host's sinks, prefixed with the id.
+/// The host's Logger for one stage: messages go to the host's sinks, prefixed with the id
+/// (after erasing the stage's progress line from the terminal).
 class StageLogger final : public Logger {
  public:
-  StageLogger(std::shared_ptr<spdlog::logger> log, std::string id) : log_(std::move(log)), id_(std::move(id)) {}
+  StageLogger(std::shared_ptr<spdlog::logger> log, std::string id, ProgressReporter& progress)
+      : log_(std::move(log)), id_(std::move(id)), progress_(progress) {}
   void log(LogLevel level, std::string_view message) override {
+    progress_.clear_line();
     const auto lvl = level == LogLevel::debug  ? spdlog::level::debug
                      : level == LogLevel::warn  ? spdlog::level::warn
                      : level == LogLevel::error ? spdlog::level::err
@@ -23,13 +37,20 @@ class StageLogger final : public Logger {
  private:
   std::shared_ptr<spdlog::logger> log_;
   std::string id_;
+  ProgressReporter& progress_;
 };
 
 class HostStageContext final : public StageContext {
  public:
   HostStageContext(std::string id, const BodyModel* model, unsigned threads, OutputFolder& out,
-                   std::shared_ptr<spdlog::logger> log)
-      : id_(std::move(id)), model_(model), threads_(threads), out_(out), logger_(std::move(log), id_) {}
+                   std::shared_ptr<spdlog::logger> log, ProgressReporter& progress)
+      : id_(std::move(id)),
+        model_(model),
+        threads_(threads),
+        out_(out),
+        progress_(progress),
+        logger_(std::move(log), id_, progress),
+        display_(host::display_available()) {}
   const std::string& stage_id() const override { return id_; }
   Logger& log() override { return logger_; }
   const BodyModel* model() const override { return model_; }
@@ -42,13 +63,32 @@ class HostStageContext final : public StageContext {
                                             const std::function<void(const std::filesystem::path&)>& write) override {
     return out_.write_file(name, id_, description, write);
   }
+  void progress(double fraction, std::string_view text) override { progress_.report(fraction, text); }
+  bool stop_requested() const override { return host::stop_requested(); }
+  bool display_available() const override { return display_; }
 
  private:
   std::string id_;
   const BodyModel* model_;
   unsigned threads_;
   OutputFolder& out_;
+  ProgressReporter& progress_;
   StageLogger logger_;
+  bool display_;
+};
+
+/// The C++ name of a type, demangled ("kinelab::DataError", "std::out_of_range").
+std::string type_name(const std::type_info* type) {
+  if (!type) return "an unknown type";
+  int status = 0;
+  std::unique_ptr<char, void (*)(void*)> name(abi::__cxa_demangle(type->name(), nullptr, nullptr, &status), std::free);
+  return status == 0 && name ? std::string(name.get()) : std::string(type->name());
+}
+
+/// What a stage threw: message and C++ type.
+struct Thrown {
+  std::string message;
+  std::string type;
 };
 
 std::string check_outputs(const PluginInfo& info, const Outputs& outputs) {
@@ -73,6 +113,21 @@ std::string check_outputs(const PluginInfo& info, const Outputs& outputs) {
   return {};
 }
 
+/// Ends the run as interrupted at stage `vs` (`rec`: its record when it ran, else null).
+RunResult& interrupted(RunResult& result, const ValidatedStage& vs, const PluginInfo& info,
+                       std::chrono::steady_clock::time_point run_start, StageRecord* rec) {
+  result.interrupted = true;
+  result.interrupted_stage = vs.config->id;
+  result.error = std::string("interrupted by ") + stop_signal_name() + (rec ? " during" : " before") + " stage '" +
+                 vs.config->id + "' (" + info.name + ")";
+  if (rec) {
+    rec->interrupted = true;
+    result.stages.push_back(*rec);
+  }
+  result.duration_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count();
+  return result;
+}
+
 }  // namespace
 
 std::string summarize(const Data& data) {
@@ -83,15 +138,23 @@ std::string summarize(const Data& data) {
         s << to_string(data_kind_v<T>);
         if constexpr (std::is_same_v<T, Points2D>)
           s << " '" << p->camera << "': " << p->frames() << " frames x " << p->landmark_count() << " landmarks at "
-            << p->fps << " Hz";
+            << number_text(p->fps) << " Hz";
         else if constexpr (std::is_same_v<T, Points3D>)
-          s << ": " << p->frames() << " frames x " << p->landmark_count() << " landmarks at " << p->fps << " Hz";
+          s << ": " << p->frames() << " frames x " << p->landmark_count() << " landmarks at " << number_text(p->fps)
+            << " Hz";
         else if constexpr (std::is_same_v<T, CameraSet>)
           s << ": " << p->cameras.size() << " cameras";
         else if constexpr (std::is_same_v<T, SeriesSet>)
-          s << ": " << p->series.size() << " series x " << p->frames() << " samples at " << p->fps << " Hz";
+          s << ": " << p->series.size() << " series x " << p->frames() << " samples at " << number_text(p->fps)
+            << " Hz";
         else if constexpr (std::is_same_v<T, EventList>)
           s << ": " << p->events.size() << " events";
+        else if constexpr (std::is_same_v<T, ImageSequence>)
+          s << " '" << p->camera << "': " << p->frame_count << " frames at " << number_text(p->fps) << " Hz, "
+            << p->width_px << "x" << p->height_px << " px, " << (p->is_video() ? "video" : "image files");
+        else if constexpr (std::is_same_v<T, AnalogSet>)
+          s << ": " << p->channel_count() << " channels x " << p->samples() << " samples at "
+            << number_text(p->rate_hz) << " Hz, " << p->force_plates.size() << " force plates";
       },
       data);
   return s.str();
@@ -111,39 +174,55 @@ RunResult run_pipeline(const ValidatedPipeline& pipeline, OutputFolder& out, con
   for (std::size_t index = 0; index < pipeline.stages.size(); ++index) {
     const auto& vs = pipeline.stages[index];
     const PluginInfo& info = vs.plugin->info();
-    StageRecord rec{vs.config->id, info.name, info.version, vs.plugin->file, 0.0, false, {}, {}};
+    StageRecord rec;
+    rec.id = vs.config->id;
+    rec.plugin = info.name;
+    rec.plugin_version = info.version;
+    rec.library = vs.plugin->file;
     Inputs inputs;
     for (const auto& ref : vs.config->inputs)
       for (const auto& [port, data] : produced.at(ref.stage).items()) {
         auto route = vs.port_for_kind.find(kind_of(data));
         if (route != vs.port_for_kind.end()) inputs.add(route->second, data);  // shares, never copies
       }
-    HostStageContext ctx(vs.config->id, pipeline.model.get(), threads, out, log);
+    // A stop between two stages: the next one does not start.
+    if (stop_requested()) return interrupted(result, vs, info, run_start, nullptr);
+    ProgressReporter progress(vs.config->id, options.progress);
+    HostStageContext ctx(vs.config->id, pipeline.model.get(), threads, out, log, progress);
     log->info("stage '{}' ({}) ...", vs.config->id, info.name);
     const auto start = clock::now();
     std::string failure;
+    std::string failure_type;
     Outputs outputs;
-    // The plugin boundary: everything a plugin throws is turned into a message here, while
-    // its library is loaded.
+    // The plugin boundary: everything a plugin throws is turned into a message and a type
+    // name here, while its library is loaded.
     try {
       outputs = vs.stage->run(inputs, ctx);
       failure = check_outputs(info, outputs);
     } catch (const std::exception& e) {
       failure = e.what();
+      failure_type = type_name(&typeid(e));
     } catch (...) {
       failure = "a non-standard exception was thrown";
+      failure_type = type_name(abi::__cxa_current_exception_type());
     }
+    progress.finish();
     rec.duration_s = std::chrono::duration<double>(clock::now() - start).count();
+    // Whatever the stage did after a stop request (return early, throw), its outputs are
+    // not used and the run ends here.
+    if (stop_requested()) return interrupted(result, vs, info, run_start, &rec);
     if (!failure.empty()) {
       rec.error = failure;
-      result.error = "stage '" + vs.config->id + "' (" + info.name + ") failed: " + failure;
+      rec.error_type = failure_type;
+      result.error = "stage '" + vs.config->id + "' (" + info.name + ") failed: " +
+                     (failure_type.empty() ? "" : failure_type + ": ") + failure;
       result.stages.push_back(rec);
       result.duration_s = std::chrono::duration<double>(clock::now() - run_start).count();
       return result;
     }
     for (const auto& [port, data] : outputs.items()) rec.outputs.push_back(port + ": " + summarize(data));
     rec.ok = true;
-    log->info("stage '{}' done in {:.3f} s", vs.config->id, rec.duration_s);
+    log->info("stage '{}' done in {} s", vs.config->id, fixed_text(rec.duration_s, 3));
     result.stages.push_back(rec);
     if (last_use.count(vs.config->id)) produced.emplace(vs.config->id, std::move(outputs));
     for (auto it = produced.begin(); it != produced.end();)

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "kinelab/host/body_model_loader.hpp"
+#include "kinelab/host/display.hpp"
 #include "kinelab/host/param_checker.hpp"
 #include "kinelab/host/suggest.hpp"
 #include "kinelab/host/yaml_value.hpp"
@@ -244,7 +245,7 @@ class Validator {
   void build_stages(std::vector<ValidatedStage>& stages) {
     for (auto& vs : stages) {
       if (!vs.plugin) continue;
-      StageSetup setup{vs.config->id, out_.config.dir, out_.model.get()};
+      StageSetup setup{vs.config->id, out_.config.dir, out_.model.get(), display_available()};
       const PluginInfo& info = vs.plugin->info();
       try {
         std::unique_ptr<Stage> built = vs.plugin->plugin->create(vs.params, setup);

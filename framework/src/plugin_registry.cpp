@@ -190,6 +190,12 @@ std::vector<std::string> PluginRegistry::names() const {
 
 std::vector<std::string> check_declaration(const PluginInfo& info) {
   std::vector<std::string> problems;
+  // The declaration's own layout size, set by its default member initializer (plugin.hpp).
+  if (info.struct_size != sizeof(PluginInfo)) {
+    problems.push_back("its PluginInfo is " + std::to_string(info.struct_size) + " bytes, this host's " +
+                       std::to_string(sizeof(PluginInfo)) + " (rebuild it against this SDK; keep struct_size's default)");
+    return problems;  // the other fields cannot be trusted
+  }
   static const std::regex name_re(R"([a-z][a-z0-9_]*\.[a-z][a-z0-9_]*)");
   if (!std::regex_match(info.name, name_re))
     problems.push_back("name '" + info.name + "' must be 'family.name' in lower case");

@@ -59,10 +59,14 @@ std::string run_record_json(const ValidatedPipeline& pipeline, const RunResult& 
   j.key("started_utc");
   j.value(started_utc);
   j.key("status");
-  j.value(result.ok ? "ok" : "failed");
+  j.value(result.ok ? "ok" : result.interrupted ? "interrupted" : "failed");
   if (!result.ok) {
     j.key("error");
     j.value(result.error);
+  }
+  if (result.interrupted) {
+    j.key("interrupted_stage");
+    j.value(result.interrupted_stage);
   }
   j.key("duration_s");
   j.value(result.duration_s);
@@ -98,10 +102,14 @@ std::string run_record_json(const ValidatedPipeline& pipeline, const RunResult& 
     j.key("library");
     j.value(s.library.string());
     j.key("status");
-    j.value(s.ok ? "ok" : "failed");
-    if (!s.ok) {
+    j.value(s.interrupted ? "interrupted" : s.ok ? "ok" : "failed");
+    if (!s.ok && !s.error.empty()) {
       j.key("error");
       j.value(s.error);
+    }
+    if (!s.error_type.empty()) {
+      j.key("error_type");
+      j.value(s.error_type);
     }
     j.key("duration_s");
     j.value(s.duration_s);

@@ -9,6 +9,10 @@ StageContext::~StageContext() = default;
 Stage::~Stage() = default;
 Plugin::~Plugin() = default;
 
+void StageContext::progress(double, std::string_view) {}
+bool StageContext::stop_requested() const { return false; }
+bool StageContext::display_available() const { return false; }
+
 std::string_view to_string(PluginKind kind) {
   switch (kind) {
     case PluginKind::invalid: return "invalid";

@@ -31,6 +31,7 @@ host_fixture(renderer good good/renderer_plugin.cpp)
 host_fixture(exporter good good/exporter_plugin.cpp)
 host_fixture(fail good good/failing_plugin.cpp)
 host_fixture(picky good good/picky_plugin.cpp)
+host_fixture(slow good good/slow_plugin.cpp)
 
 # Broken plugins, one folder each (the duplicate pair shares one).
 host_fixture(wrong_abi wrong_abi broken/wrong_abi_plugin.cpp DEFINES FIXTURE_WRONG_SDK_MAJOR)
@@ -63,7 +64,7 @@ host_test(host_config_errors_test SOURCES config_error_check.cpp config_schema_e
                                           config_stage_errors_test.cpp config_graph_errors_test.cpp
                                           cli_usage_errors_test.cpp)
 host_test(host_run_test SOURCES run_record_test.cpp run_output_test.cpp run_failure_test.cpp
-                                run_dataflow_test.cpp)
+                                run_dataflow_test.cpp run_interrupt_test.cpp run_progress_test.cpp)
 host_test(host_architecture_test SOURCES architecture_test.cpp)
 
 # The SDK as a lab uses it: install it, build sdk/examples/segment_length out of tree

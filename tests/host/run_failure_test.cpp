@@ -1,5 +1,5 @@
-// A stage that throws: exit status 1, "stage '<id>' (<plugin>) failed: <message>", later
-// stages not run, run.json written with status "failed".
+// A stage that throws: exit status 1, "stage '<id>' (<plugin>) failed: <C++ type>: <message>"
+// printed once, later stages not run, run.json written with status "failed" and the type.
 #include <gtest/gtest.h>
 
 #include "host_test_helpers.hpp"
@@ -21,7 +21,8 @@ const std::string kPipeline =
 
 struct Failure {
   std::string error;    ///< fixture.fail's `error`
-  std::string message;  ///< what the host reports after "failed: "
+  std::string type;     ///< the demangled C++ type the host reports
+  std::string message;  ///< the exception's message
 };
 
 void PrintTo(const Failure& f, std::ostream* os) { *os << f.error; }
@@ -35,9 +36,13 @@ TEST_P(HostRunFailure, StageFailureIsReportedWithIdAndPlugin) {
   const auto r = th::cli({"run", (dir / "p.yaml").string(), "--out", (dir / "out").string(), "--set",
                               "boom.error=" + f.error, "--set", "boom.message=it broke"},
                              th::plugin_env({th::fixture_dir("good")}));
-  const std::string expected = "stage 'boom' (fixture.fail) failed: " + f.message;
+  const std::string expected = "stage 'boom' (fixture.fail) failed: " + f.type + ": " + f.message;
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_TRUE(th::has_line(r.err, "kinelab: error: " + expected)) << r.err;
+  // Once: not also as a log line on the terminal.
+  std::size_t mentions = 0;
+  for (const auto& line : th::lines_of(r.err)) mentions += line.find(f.message) != std::string::npos;
+  EXPECT_EQ(mentions, 1u) << r.err;
   EXPECT_EQ(r.out, "");
 
   const auto rec = th::flatten_json_file(dir / "out/run.json");
@@ -49,6 +54,7 @@ TEST_P(HostRunFailure, StageFailureIsReportedWithIdAndPlugin) {
   EXPECT_EQ(rec.at("stages.1.id"), "boom");
   EXPECT_EQ(rec.at("stages.1.status"), "failed");
   EXPECT_EQ(rec.at("stages.1.error"), f.message);
+  EXPECT_EQ(rec.at("stages.1.error_type"), f.type);
   EXPECT_GE(std::stod(rec.at("stages.1.duration_s")), 0.0);
   EXPECT_FALSE(fs::exists(dir / "out/points.csv"));
   // The log holds the error too.
@@ -56,10 +62,12 @@ TEST_P(HostRunFailure, StageFailureIsReportedWithIdAndPlugin) {
 }
 
 INSTANTIATE_TEST_SUITE_P(HostThrows, HostRunFailure,
-                         ::testing::Values(Failure{"runtime_error", "it broke"},
-                                           Failure{"data_error", "fixture.csv:17: it broke"},
-                                           Failure{"non_standard", "a non-standard exception was thrown"},
-                                           Failure{"partial_write", "it broke"}),
+                         ::testing::Values(Failure{"runtime_error", "std::runtime_error", "it broke"},
+                                           Failure{"data_error", "kinelab::DataError", "fixture.csv:17: it broke"},
+                                           Failure{"out_of_range", "std::out_of_range",
+                                                   "vector::_M_range_check: __n (which is 3) >= this->size() (which is 0)"},
+                                           Failure{"non_standard", "int", "a non-standard exception was thrown"},
+                                           Failure{"partial_write", "kinelab::DataError", "it broke"}),
                          [](const ::testing::TestParamInfo<Failure>& info) { return info.param.error; });
 
 TEST(HostRunFailureData, DataErrorFromARealCheckNamesTheStage) {
@@ -76,7 +84,7 @@ TEST(HostRunFailureData, DataErrorFromARealCheckNamesTheStage) {
                              th::plugin_env({th::fixture_dir("good")}));
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_TRUE(th::has_line(r.err,
-                           "kinelab: error: stage 'toe' (fixture.metric) failed: landmark 'toe' is not in the 3D points"))
+                           "kinelab: error: stage 'toe' (fixture.metric) failed: kinelab::DataError: landmark 'toe' is not in the 3D points"))
       << r.err;
 }
 

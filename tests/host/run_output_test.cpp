@@ -74,7 +74,7 @@ TEST(HostRunOutput, NoTemporaryFilesAreLeftEvenWhenAWriterFails) {
   const auto r = th::cli({"run", (dir / "p.yaml").string(), "--out", (dir / "out").string()},
                              th::plugin_env({th::fixture_dir("good")}));
   EXPECT_EQ(r.exit_code, 1) << r.err;
-  EXPECT_TRUE(th::has_line(r.err, "kinelab: error: stage 'boom' (fixture.fail) failed: disk on fire")) << r.err;
+  EXPECT_TRUE(th::has_line(r.err, "kinelab: error: stage 'boom' (fixture.fail) failed: kinelab::DataError: disk on fire")) << r.err;
   EXPECT_EQ(th::files_under(dir / "out"), (std::vector<std::string>{"run.json", "run.log", "stick.svg"}));
   EXPECT_TRUE(temporaries(dir / "out").empty());
   EXPECT_FALSE(fs::exists(dir / "out/partial.csv"));
@@ -100,7 +100,7 @@ TEST(HostRunOutput, RefusesToWriteOverAnInput) {
     const auto r = th::cli({"run", (dir / "p.yaml").string(), "--out", dir.path().string(), "--set", "out.file=" + c.target},
                                th::plugin_env({th::fixture_dir("good")}));
     EXPECT_EQ(r.exit_code, 1) << r.err;
-    EXPECT_TRUE(th::has_line(r.err, "kinelab: error: stage 'out' (fixture.exporter) failed: refusing to write " +
+    EXPECT_TRUE(th::has_line(r.err, "kinelab: error: stage 'out' (fixture.exporter) failed: kinelab::Error: refusing to write " +
                                         th::canonical_text(dir / c.input) +
                                         ": it is an input of this run; choose another --out folder"))
         << r.err;
@@ -119,7 +119,7 @@ TEST(HostRunOutput, ArtifactNamesCannotLeaveTheOutputFolder) {
                               "out.file=../escaped.csv"},
                              th::plugin_env({th::fixture_dir("good")}));
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_TRUE(th::has_line(r.err, "kinelab: error: stage 'out' (fixture.exporter) failed: artifact name '../escaped.csv' "
+  EXPECT_TRUE(th::has_line(r.err, "kinelab: error: stage 'out' (fixture.exporter) failed: kinelab::Error: artifact name '../escaped.csv' "
                                   "must not leave the output folder ('..')"))
       << r.err;
   EXPECT_FALSE(fs::exists(dir / "escaped.csv"));

@@ -4,6 +4,7 @@
 /// kinelab::Plugin, exported with KINELAB_PLUGIN(ClassName) in exactly one source file.
 /// See docs/writing-a-plugin.md and sdk/examples/segment_length/.
 
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <iosfwd>
@@ -42,7 +43,12 @@ struct PortSpec {
 };
 
 /// Everything the host and the docs know about a plugin, declared once by the plugin.
+/// Layout rule (docs/architecture.md, "Growing the contract"): `struct_size` stays first and
+/// keeps its default, so it records the layout the plugin was compiled with; new members are
+/// appended at the end only, with defaults, in a new minor. The host refuses a declaration
+/// whose struct_size is not its own sizeof(PluginInfo).
 struct PluginInfo {
+  std::uint32_t struct_size = sizeof(PluginInfo);  ///< leave the default: the layout's size
   std::string name;     ///< "family.name", e.g. "reconstruct.dlt"
   PluginKind kind = PluginKind::invalid;
   std::string version;  ///< the plugin's own version, e.g. "1.0.0"
@@ -122,9 +128,14 @@ struct StageSetup {
   std::string stage_id;                 ///< the config's `id`
   std::filesystem::path config_dir;     ///< folder of the config file
   const BodyModel* model = nullptr;     ///< the config's body model, or nullptr
+  /// A display can be used (DISPLAY or WAYLAND_DISPLAY is set and not empty), also at
+  /// `validate` time: an interactive plugin refuses here, clearly, in CI or over ssh.
+  bool display_available = false;
 };
 
-/// What the host gives a stage while it runs.
+/// What the host gives a stage while it runs. Only the host implements it (and test fakes):
+/// new methods are appended at the END only, as virtuals with a default in the SDK, so a
+/// plugin compiled against an older header calls the same slots and every fake compiles.
 class KINELAB_SDK_EXPORT StageContext {
  public:
   virtual ~StageContext();
@@ -147,6 +158,20 @@ class KINELAB_SDK_EXPORT StageContext {
   virtual std::filesystem::path write_artifact_file(
       const std::string& relative_name, const std::string& description,
       const std::function<void(const std::filesystem::path& temp_path)>& write) = 0;
+
+  // ---- SDK 0.3: appended; keep new methods below, each with a default ----
+
+  /// Reports progress: `fraction` of the stage's work done (0..1) and a short `text`
+  /// ("frame 1200 of 5000"). Call it as often as is convenient: the host rate-limits it
+  /// (one updating line on a terminal, a log line every few seconds otherwise).
+  /// Default: nothing.
+  virtual void progress(double fraction, std::string_view text);
+  /// True once the user asked the run to stop (SIGINT, SIGTERM). A long stage checks it
+  /// between chunks of work and then returns or throws; the host discards its outputs and
+  /// ends the run as interrupted. Default: false.
+  virtual bool stop_requested() const;
+  /// True when a display can be used (DISPLAY or WAYLAND_DISPLAY set). Default: false.
+  virtual bool display_available() const;
 };
 
 /// One configured stage of a pipeline.

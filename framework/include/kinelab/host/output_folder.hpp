@@ -23,13 +23,19 @@ struct ArtifactRecord {
 };
 
 /// The output folder of one run.
+/// Temporary files are named ".<final name>.tmp-<pid>-<n>". One that a writer leaves (it
+/// threw) is removed at once; one an abruptly ended run left is removed by the next
+/// OutputFolder on that folder (when process <pid> no longer exists).
 class OutputFolder {
  public:
-  /// Creates `dir` (and parents). `inputs` are files the run reads: writing over any of
-  /// them is refused. Throws kinelab::Error when the folder cannot be made.
+  /// Creates `dir` (and parents) and removes the stale temporary files in it. `inputs` are
+  /// files the run reads: writing over any of them is refused. Throws kinelab::Error when
+  /// the folder cannot be made.
   OutputFolder(std::filesystem::path dir, std::vector<std::filesystem::path> inputs);
 
   const std::filesystem::path& dir() const { return dir_; }
+  /// The stale temporary files the constructor removed, relative to dir().
+  const std::vector<std::filesystem::path>& stale_temp_files_removed() const { return stale_removed_; }
 
   /// Writes `relative_name` atomically with `write` filling a stream; returns the final path.
   std::filesystem::path write(const std::string& relative_name, const std::string& stage,
@@ -43,6 +49,7 @@ class OutputFolder {
 
  private:
   std::filesystem::path target_for(const std::string& relative_name) const;
+  void sweep_stale_temp_files();
   /// Lets `writer` fill a temporary file beside the target, then renames it into place
   /// (removing it when `writer` throws); returns the target.
   std::filesystem::path write_temp_then_commit(const std::string& relative_name,
@@ -52,6 +59,7 @@ class OutputFolder {
                                const std::string& description, std::string sha256);
   std::filesystem::path dir_;
   std::vector<std::filesystem::path> inputs_;
+  std::vector<std::filesystem::path> stale_removed_;
   mutable std::mutex mutex_;
   std::vector<ArtifactRecord> artifacts_;
 };

@@ -9,6 +9,8 @@
 
 #include <Eigen/Core>
 
+#include "kinelab/data/metadata.hpp"
+
 namespace kinelab {
 
 /// One camera's DLT calibration (Abdel-Aziz & Karara 1971).
@@ -40,6 +42,7 @@ struct ControlPointResidual {
 struct CameraSet {
   std::vector<CameraCalibration> cameras;      ///< one per camera
   std::vector<ControlPointResidual> residuals; ///< calibration report, may be empty
+  Metadata meta;                               ///< source_file, ...
 
   /// Camera by name, or nullptr.
   const CameraCalibration* find(std::string_view camera) const {

@@ -12,6 +12,8 @@
 
 #include <Eigen/Core>
 
+#include "kinelab/data/metadata.hpp"
+
 namespace kinelab {
 
 /// Row-major frames × columns matrix: one frame's values are contiguous.
@@ -30,6 +32,7 @@ struct Points2D {
   int image_width_px = 0;              ///< 0 when unknown
   int image_height_px = 0;             ///< 0 when unknown
   FrameMatrix uv_px;                   ///< frames × (2·landmarks): u0 v0 u1 v1 ...
+  Metadata meta;                       ///< subject, source_file, ...
 
   /// Number of frames (rows).
   Eigen::Index frames() const { return uv_px.rows(); }

@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 
+#include "kinelab/data/metadata.hpp"
 #include "kinelab/data/points2d.hpp"
 
 namespace kinelab {
@@ -29,6 +30,7 @@ struct Points3D {
   FrameMatrix residual_px;             ///< frames × landmarks: RMS reprojection residual, px (NaN if unknown)
   Eigen::Matrix<std::uint8_t, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>
       cameras_used;                    ///< frames × landmarks: number of cameras used
+  Metadata meta;                       ///< subject, source_file, ...
 
   /// Number of frames (rows).
   Eigen::Index frames() const { return xyz_m.rows(); }

@@ -10,6 +10,8 @@
 
 #include <Eigen/Core>
 
+#include "kinelab/data/metadata.hpp"
+
 namespace kinelab {
 
 /// Name, unit and meaning of one series.
@@ -27,6 +29,7 @@ struct SeriesSet {
   std::int64_t first_frame = 0;   ///< frame number of row 0
   std::vector<SeriesInfo> series; ///< column descriptions
   Eigen::MatrixXd values;         ///< frames × series
+  Metadata meta;                  ///< subject, source_file, ...
 
   /// Number of samples.
   Eigen::Index frames() const { return values.rows(); }
@@ -50,6 +53,7 @@ struct Event {
 /// Events of one capture, in time order.
 struct EventList {
   std::vector<Event> events;  ///< events
+  Metadata meta;              ///< subject, source_file, ...
 };
 
 }  // namespace kinelab
