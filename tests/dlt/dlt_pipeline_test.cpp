@@ -285,7 +285,7 @@ TEST(DltPipeline, ReconstructRefusesUnsynchronisedInputsAndUnknownWeights) {
   auto r = run_kinelab({"run", cfg, "--out", (dir / "o").string(), "--set", "right.fps=60"});
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_THAT(r.err,
-              HasSubstr("(reconstruct.dlt) failed: the 2D points are not synchronised: camera 'left' has 100 fps"));
+              HasSubstr("(reconstruct.dlt) failed: kinelab::DataError: the 2D points are not synchronised: camera 'left' has 100 fps"));
   EXPECT_THAT(r.err, HasSubstr("camera 'right' has 60 fps"));
   EXPECT_THAT(r.err, HasSubstr("put a sync.spline stage between the inputs and reconstruct.dlt"));
   r = run_kinelab({"run", cfg, "--out", (dir / "o2").string(), "--set", "recon_csv.weights={left: 1, side: 2}"});

@@ -40,6 +40,7 @@ host_fixture(missing_factory missing_factory broken/missing_factory_plugin.cpp)
 host_fixture(throwing_ctor throwing_ctor broken/throwing_ctor_plugin.cpp)
 host_fixture(no_record no_record broken/no_record_plugin.cpp)
 host_fixture(invalid_decl invalid_decl broken/invalid_decl_plugin.cpp)
+host_fixture(wrong_struct_size wrong_struct_size broken/wrong_struct_size_plugin.cpp)
 host_fixture(duplicate_first duplicate broken/duplicate_plugin.cpp DEFINES FIXTURE_COPY="first")
 host_fixture(duplicate_second duplicate broken/duplicate_plugin.cpp DEFINES FIXTURE_COPY="second")
 
@@ -56,7 +57,8 @@ endfunction()
 
 host_test(host_units_test SOURCES sha256_test.cpp yaml_value_test.cpp suggest_test.cpp json_writer_test.cpp
                                   param_checker_test.cpp output_folder_test.cpp hashing_file_buf_test.cpp
-                                  declaration_test.cpp
+                                  declaration_test.cpp data_kinds_test.cpp number_text_test.cpp
+                                  progress_reporter_test.cpp
                                   registry_test.cpp
           LIBRARIES kinelab_host)
 host_test(host_plugins_test SOURCES plugin_discovery_test.cpp broken_plugin_test.cpp)
@@ -64,7 +66,8 @@ host_test(host_config_errors_test SOURCES config_error_check.cpp config_schema_e
                                           config_stage_errors_test.cpp config_graph_errors_test.cpp
                                           cli_usage_errors_test.cpp)
 host_test(host_run_test SOURCES run_record_test.cpp run_output_test.cpp run_failure_test.cpp
-                                run_dataflow_test.cpp run_interrupt_test.cpp run_progress_test.cpp)
+                                run_dataflow_test.cpp run_interrupt_test.cpp run_progress_test.cpp
+                                display_test.cpp)
 host_test(host_architecture_test SOURCES architecture_test.cpp)
 
 # The SDK as a lab uses it: install it, build sdk/examples/segment_length out of tree

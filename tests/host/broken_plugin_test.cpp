@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <kinelab/abi.hpp>
+#include <kinelab/plugin.hpp>
 
 #include "host_test_helpers.hpp"
 
@@ -36,6 +37,9 @@ std::vector<Broken> broken_fixtures() {
       {"throwing_ctor", "throwing_ctor", "its plugin constructor threw: fixture constructor refuses to start: no licence file"},
       {"no_record", "no_record", "no kinelab_abi record (not built with KINELAB_PLUGIN from the kinelab SDK)"},
       {"invalid_decl", "invalid_decl", "invalid plugin declaration: default of 'count': expected an integer, got string three"},
+      {"wrong_struct_size", "wrong_struct_size",
+       "invalid plugin declaration: its PluginInfo is 16 bytes, this host's " + std::to_string(sizeof(kinelab::PluginInfo)) +
+           " (rebuild it against this SDK; keep struct_size's default)"},
       {"duplicate", "duplicate_second",
        "duplicate plugin name 'fixture.duplicate': also provided by " +
            th::fixture_library("duplicate", "duplicate_first").string() + "; both are refused, remove one"},

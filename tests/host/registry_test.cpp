@@ -20,7 +20,7 @@ TEST(HostRegistry, LoadsEveryGoodFixture) {
   const std::vector<std::string> expected{"fixture.calibration", "fixture.events",   "fixture.exporter",
                                           "fixture.fail",        "fixture.metric",   "fixture.passthrough",
                                           "fixture.picky",       "fixture.points2d", "fixture.points3d",
-                                          "fixture.reconstruct", "fixture.renderer", "fixture.sync"};
+                                          "fixture.reconstruct", "fixture.renderer", "fixture.slow", "fixture.sync"};
   EXPECT_EQ(registry.names(), expected);
   const auto* p = registry.find("fixture.points3d");
   ASSERT_NE(p, nullptr);

@@ -52,7 +52,7 @@ TEST(IoPipeline, MissingSyncFrameFailsTheStage) {
   const auto r = run_kinelab({"run", config("sync_two_cameras.yaml"), "--out", out.path().string(), "--set",
                               "sync.sync_frames={left: 4}"});
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
-  EXPECT_NE((r.out + r.err).find("stage 'sync' (sync.spline) failed: camera 'right' has no entry in sync_frames"),
+  EXPECT_NE((r.out + r.err).find("stage 'sync' (sync.spline) failed: kinelab::DataError: camera 'right' has no entry in sync_frames"),
             std::string::npos)
       << r.out << r.err;
 }

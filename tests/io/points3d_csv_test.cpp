@@ -12,6 +12,7 @@
 #include <kinelab/error.hpp>
 #include <kinelab/io/csv_table.hpp>
 #include <kinelab/io/csv_writer.hpp>
+#include <kinelab/number_text.hpp>
 #include <kinelab/io/points3d_csv.hpp>
 #include <kinelab/io/series_csv.hpp>
 
@@ -101,14 +102,14 @@ TEST(Points3dCsv, ThreadsDoNotChangeTheOutput) {
 
 // The rows are formatted in chunks by several threads and written in order; 30000 rows of 3
 // landmarks are 8 chunks. Reference: the same rows built cell by cell with append_number /
-// append_fixed, one string, no chunks (the documented layout).
+// append_fixed (time_s with kinelab::time_text), one string, no chunks (the documented layout).
 std::string reference_points_csv(const Points3D& p, int decimals) {
   std::string text = "frame,time_s,head_X,head_Y,head_Z,right_knee_X,right_knee_Y,right_knee_Z,left_toe_X,"
                      "left_toe_Y,left_toe_Z\n";
   for (Eigen::Index f = 0; f < p.frames(); ++f) {
     kinelab::io::append_number(text, static_cast<std::int64_t>(p.first_frame + f));
     text += ',';
-    kinelab::io::append_number(text, p.time_s(f));
+    text += kinelab::time_text(p.time_s(f));  // 15 significant digits
     for (Eigen::Index c = 0; c < p.xyz_m.cols(); ++c) {
       text += ',';
       if (decimals >= 0) kinelab::io::append_fixed(text, p.xyz_m(f, c), decimals);
@@ -125,7 +126,7 @@ std::string reference_residuals_csv(const Points3D& p, int decimals) {
   for (Eigen::Index f = 0; f < p.frames(); ++f) {
     kinelab::io::append_number(text, static_cast<std::int64_t>(p.first_frame + f));
     text += ',';
-    kinelab::io::append_number(text, p.time_s(f));
+    text += kinelab::time_text(p.time_s(f));  // 15 significant digits
     for (Eigen::Index l = 0; l < p.landmark_count(); ++l) {
       text += ',';
       if (decimals >= 0) kinelab::io::append_fixed(text, p.residual_px(f, l), decimals);

@@ -7,6 +7,7 @@
 
 #include <kinelab/error.hpp>
 #include <kinelab/io/csv_table.hpp>
+#include <kinelab/number_text.hpp>
 
 namespace kinelab_calibrate_dlt {
 namespace {
@@ -32,7 +33,7 @@ std::size_t need_column(const CsvTable& t, std::string_view upper, std::string_v
   throw DataError(t.source + ":1: no '" + std::string(upper) + "' column; the file must have the header " + layout);
 }
 
-std::string coordinate_text(double v) { return std::isnan(v) ? "empty" : std::to_string(v); }
+std::string coordinate_text(double v) { return std::isnan(v) ? "empty" : kinelab::number_text(v); }
 
 }  // namespace
 

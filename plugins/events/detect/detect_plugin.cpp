@@ -41,8 +41,9 @@ class DetectStage final : public kinelab::Stage {
     const ContactResult r = detect_contact_changes(height, points->fps, s_.rule);
     const char axis_name = static_cast<char>('X' + s_.axis);
     std::ostringstream rule;
-    rule << s_.landmark << ' ' << axis_name << " - " << s_.rule.ground_m << " m <= " << s_.rule.height_threshold_m
-         << " m and |d" << axis_name << "/dt| <= " << s_.rule.velocity_threshold_mps << " m/s over a frame interval";
+    rule << s_.landmark << ' ' << axis_name << " - " << kinelab::number_text(s_.rule.ground_m) << " m <= "
+         << kinelab::number_text(s_.rule.height_threshold_m) << " m and |d" << axis_name
+         << "/dt| <= " << kinelab::number_text(s_.rule.velocity_threshold_mps) << " m/s over a frame interval";
     auto events = std::make_shared<kinelab::EventList>();
     for (const ContactChange& c : r.changes) {
       const std::int64_t frame = points->first_frame + c.frame;
@@ -53,7 +54,7 @@ class DetectStage final : public kinelab::Stage {
     ctx.log().info("contact rule " + rule.str() + ": " + std::to_string(events->events.size()) + " events");
     for (const kinelab::Event& e : events->events) {
       std::ostringstream line;
-      line << e.name << " at " << e.time_s << " s (" << e.detail << ")";
+      line << e.name << " at " << kinelab::time_text(e.time_s) << " s (" << e.detail << ")";
       ctx.log().info(line.str());
     }
     if (r.changes_across_gaps > 0)

@@ -42,7 +42,7 @@ class ManualStage final : public kinelab::Stage {
       for (const auto& [name, frame] : s_.frames) {
         const double t = base.t0_s + static_cast<double>(frame - base.first_frame) / base.fps;
         std::ostringstream detail;
-        detail << "given in the config (frame " << frame << " at " << base.fps << " fps, " << base.source << ")";
+        detail << "given in the config (frame " << frame << " at " << kinelab::number_text(base.fps) << " fps, " << base.source << ")";
         events->events.push_back({name, t, detail.str()});
       }
     }
@@ -51,7 +51,7 @@ class ManualStage final : public kinelab::Stage {
     ctx.log().info(std::to_string(events->events.size()) + " events from the config");
     for (const kinelab::Event& e : events->events) {
       std::ostringstream line;
-      line << e.name << " at " << e.time_s << " s (" << e.detail << ")";
+      line << e.name << " at " << kinelab::time_text(e.time_s) << " s (" << e.detail << ")";
       ctx.log().info(line.str());
     }
     kinelab::Outputs out;
@@ -74,7 +74,8 @@ class ManualStage final : public kinelab::Stage {
     }
     if (s_.fps > 0.0 && std::abs(s_.fps - b.fps) > 1e-9 * s_.fps) {
       std::ostringstream m;
-      m << "param fps " << s_.fps << " differs from the input's frame rate " << b.fps
+      m << "param fps " << kinelab::number_text(s_.fps) << " differs from the input's frame rate "
+        << kinelab::number_text(b.fps)
         << "; remove fps (the input's is used) or fix it";
       throw kinelab::DataError(m.str());
     }

@@ -7,6 +7,7 @@
 //   <prefix>series.csv              frame,time_s,<series>,...   (one column per series)
 //   <prefix>series.json             units and descriptions of series.csv's columns
 //   <prefix>events.csv              time_s,event,detail   (every event of every input, in time order)
+// Times (time_s) have 15 significant digits (kinelab::time_text), so no float noise.
 // Series sets on different time bases (another fps) cannot share rows: the first time base
 // goes to series.csv, each further one to series_2.csv, series_3.csv, ... (each with its
 // JSON). Missing values are empty cells; numbers are written in the shortest form that
@@ -24,8 +25,12 @@ namespace {
 
 class CsvExportStage final : public kinelab::Stage {
  public:
-  CsvExportStage(std::string prefix, bool residuals, int decimals_m, int decimals_px)
-      : prefix_(std::move(prefix)), residuals_(residuals), decimals_m_(decimals_m), decimals_px_(decimals_px) {}
+  CsvExportStage(std::string prefix, bool residuals, int decimals_m, int decimals_px, int decimals_series)
+      : prefix_(std::move(prefix)),
+        residuals_(residuals),
+        decimals_m_(decimals_m),
+        decimals_px_(decimals_px),
+        decimals_series_(decimals_series) {}
 
   kinelab::Outputs run(const kinelab::Inputs& inputs, kinelab::StageContext& ctx) override {
     const auto points = inputs.optional<kinelab::Points3D>("points");
@@ -58,7 +63,7 @@ class CsvExportStage final : public kinelab::Stage {
     ctx.write_artifact(prefix_ + "events.csv", "events (s)", [&](std::ostream& out) {
       std::string text = "time_s,event,detail\n";
       for (const auto* e : all) {
-        kinelab::io::append_number(text, e->time_s);
+        text += kinelab::time_text(e->time_s);
         text += ',';
         kinelab::io::append_cell_text(text, e->name);
         text += ',';
@@ -75,7 +80,7 @@ class CsvExportStage final : public kinelab::Stage {
     // Group the sets by time base, in input order.
     std::vector<std::vector<const kinelab::SeriesSet*>> groups;
     for (const auto& s : series) {
-      if (!(s->fps > 0.0)) throw kinelab::DataError("a series set has no frame rate (fps " + std::to_string(s->fps) + ")");
+      if (!(s->fps > 0.0)) throw kinelab::DataError("a series set has no frame rate (fps " + kinelab::number_text(s->fps) + ")");
       bool placed = false;
       for (auto& g : groups)
         if (kinelab::io::same_time_base(*g.front(), *s)) {
@@ -101,14 +106,14 @@ class CsvExportStage final : public kinelab::Stage {
       const std::string base = prefix_ + (g == 0 ? "series" : "series_" + std::to_string(g + 1));
       const std::string csv_name = base + ".csv";
       const auto& sets = groups[g];
-      ctx.write_artifact(csv_name, "time series", [&](std::ostream& out) { kinelab::io::write_series_csv(out, sets); });
+      ctx.write_artifact(csv_name, "time series", [&](std::ostream& out) { kinelab::io::write_series_csv(out, sets, decimals_series_); });
       const std::string file_only = std::filesystem::path(csv_name).filename().string();
       ctx.write_artifact(base + ".json", "units and descriptions of " + csv_name,
                          [&](std::ostream& out) { kinelab::io::write_series_json(out, sets, file_only); });
       std::size_t columns = 0;
       for (const auto* s : sets) columns += s->series.size();
       ctx.log().info("wrote " + std::to_string(columns) + " series to " + csv_name + " (" +
-                     std::to_string(sets.front()->fps) + " Hz)");
+                     kinelab::number_text(sets.front()->fps) + " Hz)");
     }
   }
 
@@ -116,6 +121,7 @@ class CsvExportStage final : public kinelab::Stage {
   bool residuals_;
   int decimals_m_;   // -1: shortest exact form
   int decimals_px_;
+  int decimals_series_;  // -1: shortest exact form
 };
 
 class CsvExportPlugin final : public kinelab::Plugin {
@@ -133,7 +139,8 @@ class CsvExportPlugin final : public kinelab::Plugin {
                "(`frame,time_s,<series>...`, one column per series) and `<prefix>series.json` (each column's "
                "unit and description). Series on another time base go to `series_2.csv`, ... Missing values "
                "are empty cells; numbers use the shortest form that reads back exactly (input.points3d reads "
-               "the points file back). Events go to `<prefix>events.csv` (`time_s,event,detail`, in time order).",
+               "the points file back), or the digits `decimals` and `series_decimals` ask for; `time_s` has "
+               "15 significant digits (no float noise such as 0.22000000000000003). Events go to `<prefix>events.csv` (`time_s,event,detail`, in time order).",
         .inputs = {{"points", kinelab::DataKind::points3d, kinelab::Multiplicity::optional, "3D trajectories"},
                    {"series", kinelab::DataKind::series, kinelab::Multiplicity::many, "time series"},
                    {"events", kinelab::DataKind::events, kinelab::Multiplicity::many, "events such as takeoff and touchdown"}},
@@ -147,6 +154,11 @@ class CsvExportPlugin final : public kinelab::Plugin {
                                       "Digits after the point for positions in metres (6 = micrometres) and "
                                       "residuals in px (decimals - 2); unset: the shortest form that reads back "
                                       "exactly. Fixed digits write faster and smaller files.")
+                       .range(0, 15),
+                   ParamSpec::integer("series_decimals",
+                                      "Digits after the point for the values in series.csv (in each series' own "
+                                      "unit, e.g. 2 for deg = 0.01 deg); unset: the shortest form that reads back "
+                                      "exactly")
                        .range(0, 15)},
     };
     return info;
@@ -157,8 +169,9 @@ class CsvExportPlugin final : public kinelab::Plugin {
     if (!prefix.empty() && (prefix.front() == '/' || prefix.find("..") != std::string::npos))
       throw kinelab::ParamError("prefix", "prefix '" + prefix + "' must stay inside the output folder (no leading / or ..)");
     const int decimals = params.has("decimals") ? static_cast<int>(params.integer("decimals")) : -1;
+    const int series_decimals = params.has("series_decimals") ? static_cast<int>(params.integer("series_decimals")) : -1;
     return std::make_unique<CsvExportStage>(prefix, params.boolean("residuals"), decimals,
-                                            decimals < 0 ? -1 : std::max(0, decimals - 2));
+                                            decimals < 0 ? -1 : std::max(0, decimals - 2), series_decimals);
   }
 };
 

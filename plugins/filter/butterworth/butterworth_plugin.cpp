@@ -68,7 +68,7 @@ class ButterworthPlugin final : public kinelab::Plugin {
     s.total_order = static_cast<int>(order);
     s.cutoff_hz = params.number("cutoff_hz");
     if (!(s.cutoff_hz > 0.0))
-      throw kinelab::ParamError("cutoff_hz", "the cutoff must be greater than 0 Hz, got " + std::to_string(s.cutoff_hz));
+      throw kinelab::ParamError("cutoff_hz", "the cutoff must be greater than 0 Hz, got " + kinelab::number_text(s.cutoff_hz));
     s.mode = params.string("cutoff") == "auto" ? CutoffMode::automatic : CutoffMode::fixed;
     const std::vector<double> tail = params.number_list("auto_tail");
     if (tail.size() != 2 || !(tail[0] > 0.0 && tail[0] < tail[1] && tail[1] < 1.0))

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <string>
 
 #include <kinelab/math/butterworth.hpp>
 
@@ -41,13 +42,13 @@ class ChannelFilter {
   ChannelFilter(const ButterworthSettings& settings, double fps, const std::string& what)
       : settings_(settings), fps_(fps) {
     if (!(std::isfinite(fps) && fps > 0.0))
-      throw kinelab::DataError(what + " has no frame rate (fps " + std::to_string(fps) +
+      throw kinelab::DataError(what + " has no frame rate (fps " + kinelab::number_text(fps) +
                                "); the filter needs the sample rate");
     if (settings.mode == CutoffMode::fixed) {
       if (!(settings.cutoff_hz < fps / 2.0))
         throw kinelab::DataError("cutoff_hz " + hz_text(settings.cutoff_hz) +
                                  " is not below the Nyquist frequency " + hz_text(fps / 2.0) + " of " + what +
-                                 " (fps " + std::to_string(fps) + "); lower cutoff_hz");
+                                 " (fps " + kinelab::number_text(fps) + "); lower cutoff_hz");
       fixed_ = kinelab::math::design_zero_lag_butterworth(settings.total_order, settings.cutoff_hz, fps);
     }
   }
@@ -86,7 +87,7 @@ class ChannelFilter {
 
 std::shared_ptr<kinelab::Points3D> filter_points(const kinelab::Points3D& in, const ChannelFilter& filter,
                                                  std::vector<CutoffChoice>& choices, FilterTotals& totals,
-                                                 std::vector<std::string>& all_missing) {
+                                                 std::vector<std::string>& all_missing, kinelab::StageContext& ctx) {
   auto out = std::make_shared<kinelab::Points3D>(in);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const Eigen::Index frames = in.frames();
@@ -104,6 +105,8 @@ std::shared_ptr<kinelab::Points3D> filter_points(const kinelab::Points3D& in, co
     for (Eigen::Index f = 0; f < frames; ++f)
       for (int k = 0; k < 3; ++k) out->xyz_m(f, 3 * l + k) = xyz[static_cast<std::size_t>(k)][f];
     choices.push_back(std::move(choice));
+    ctx.progress(static_cast<double>(l + 1) / static_cast<double>(in.landmark_count()), "filtered " + name);
+    if (ctx.stop_requested()) throw kinelab::Error("filter.butterworth stopped at the user's request");
   }
   return out;
 }
@@ -153,7 +156,7 @@ kinelab::Outputs ButterworthStage::run(const kinelab::Inputs& inputs, kinelab::S
           << " per pass, forwards and backwards)";
   if (points) {
     const ChannelFilter filter(settings_, points->fps, "the 3D points");
-    outputs.add("points", filter_points(*points, filter, choices, totals, all_missing));
+    outputs.add("points", filter_points(*points, filter, choices, totals, all_missing, ctx));
     summary << "; " << points->landmark_count() << " landmarks over " << points->frames() << " frames";
   }
   if (series) {
@@ -180,7 +183,7 @@ kinelab::Outputs ButterworthStage::run(const kinelab::Inputs& inputs, kinelab::S
     for (const CutoffChoice& c : choices)
       if (c.cutoff_hz)
         ctx.log().info("residual analysis: '" + c.channel + "' cutoff " + hz_text(*c.cutoff_hz) + " (noise RMS " +
-                       std::to_string(c.noise_rms) + " " + c.unit + ")");
+                       kinelab::number_text(c.noise_rms) + " " + c.unit + ")");
     ctx.write_artifact(ctx.stage_id() + "_cutoffs.csv",
                        "cutoff chosen per landmark/series by Winter's residual analysis",
                        [&](std::ostream& os) { write_cutoff_csv(os, choices); });

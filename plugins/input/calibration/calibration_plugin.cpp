@@ -65,6 +65,7 @@ class InputCalibrationStage final : public kinelab::Stage {
       ctx.log().info("camera '" + c.name + "': " + std::to_string(c.parameters) + "-parameter DLT from " +
                      file_.filename().string());
     kinelab::Outputs out;
+    set->meta.set(kinelab::meta_keys::source_file, file_.string());
     out.add("calibration", std::shared_ptr<const kinelab::CameraSet>(std::move(set)));
     return out;
   }

@@ -38,6 +38,7 @@ class DeeplabcutStage final : public kinelab::Stage {
                    std::to_string(report.detections) + " detections under likelihood " + likelihood_text() +
                    " set missing");
     kinelab::Outputs out;
+    points->meta.set(kinelab::meta_keys::source_file, file_.string());
     out.add("points", std::move(points));
     return out;
   }

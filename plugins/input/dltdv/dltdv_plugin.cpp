@@ -57,6 +57,7 @@ class DltdvStage final : public kinelab::Stage {
     for (auto& c : cameras) {
       ctx.log().info("camera '" + c.camera + "': " + std::to_string(c.landmark_count()) + " points, " +
                      std::to_string(c.frames()) + " frames");
+      c.meta.set(kinelab::meta_keys::source_file, file_.string());
       out.add("points", std::make_shared<kinelab::Points2D>(std::move(c)));
     }
     return out;

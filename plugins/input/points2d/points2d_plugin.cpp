@@ -44,6 +44,7 @@ class Points2dStage final : public kinelab::Stage {
                    std::to_string(points->frames()) + " frames from " + std::to_string(points->first_frame) +
                    ", " + std::to_string(digitized) + " digitized points");
     kinelab::Outputs out;
+    points->meta.set(kinelab::meta_keys::source_file, file_.string());
     out.add("points", std::move(points));
     return out;
   }

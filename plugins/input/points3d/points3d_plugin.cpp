@@ -22,13 +22,14 @@ class Points3dStage final : public kinelab::Stage {
     kinelab::io::Points3dReadReport report;
     auto points = std::make_shared<kinelab::Points3D>(kinelab::io::read_points3d_csv(table, options_, &report));
     if (!residuals_.empty()) kinelab::io::read_residuals_csv(kinelab::io::read_csv(residuals_, csv), *points);
-    std::string timing = report.fps_inferred ? "fps " + std::to_string(points->fps) + " inferred from time_s"
-                                             : "fps " + std::to_string(points->fps);
+    std::string timing = report.fps_inferred ? "fps " + kinelab::number_text(points->fps) + " inferred from time_s"
+                                             : "fps " + kinelab::number_text(points->fps);
     if (!report.time_exact && report.max_time_error_s > 0)
-      timing += " (time_s deviates up to " + std::to_string(report.max_time_error_s * 1e9) + " ns)";
+      timing += " (time_s deviates up to " + kinelab::fixed_text(report.max_time_error_s * 1e9, 3) + " ns)";
     ctx.log().info(std::to_string(points->landmark_count()) + " landmarks, " + std::to_string(points->frames()) +
                    " frames from " + std::to_string(points->first_frame) + ", " + timing);
     kinelab::Outputs out;
+    points->meta.set(kinelab::meta_keys::source_file, file_.string());
     out.add("points", std::move(points));
     return out;
   }

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include <kinelab/io/uninitialized_allocator.hpp>
+#include <kinelab/error.hpp>
 #include <kinelab/math/cubic_spline.hpp>
 
 namespace kinelab_sync {
@@ -192,7 +193,7 @@ TimeBase time_base_for(double t_begin_s, double t_end_s, double rate_hz) {
 std::vector<kinelab::Points2D> resample_cameras(const std::vector<const kinelab::Points2D*>& sources,
                                                 const std::vector<double>& sync_frames, const TimeBase& base,
                                                 std::int64_t max_gap, unsigned threads,
-                                                std::vector<ResampleReport>& reports) {
+                                                std::vector<ResampleReport>& reports, kinelab::StageContext* ctx) {
   const std::size_t cameras = sources.size();
   std::vector<kinelab::Points2D> out(cameras);
   reports.assign(cameras, ResampleReport{});
@@ -224,7 +225,7 @@ std::vector<kinelab::Points2D> resample_cameras(const std::vector<const kinelab:
   }
   const auto total = static_cast<Eigen::Index>(blocks.size());
   const unsigned workers = static_cast<unsigned>(std::clamp<Eigen::Index>(threads, 1, std::max<Eigen::Index>(total, 1)));
-  std::atomic<Eigen::Index> next{0};
+  std::atomic<Eigen::Index> next{0}, done{0};
   std::vector<std::vector<std::int64_t>> interpolated(workers, std::vector<std::int64_t>(cameras, 0));
   std::vector<std::exception_ptr> errors(workers);
   auto work = [&](unsigned w) {
@@ -241,6 +242,12 @@ std::vector<kinelab::Points2D> resample_cameras(const std::vector<const kinelab:
           interpolated[w][block.camera] +=
               resample_landmark(scratch.landmark[b], offset_rows, rows_per_sample, base, max_gap, scratch);
         scatter_columns(scratch, block.first_landmark, block.landmarks, out[block.camera]);
+        if (ctx) {
+          const Eigen::Index finished = done.fetch_add(1) + 1;
+          ctx->progress(static_cast<double>(finished) / static_cast<double>(total),
+                        std::to_string(finished) + " of " + std::to_string(total) + " landmark blocks resampled");
+          if (ctx->stop_requested()) throw kinelab::Error("sync.spline stopped at the user's request");
+        }
       }
     } catch (...) {
       errors[w] = std::current_exception();

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include <kinelab/data/points2d.hpp>
+#include <kinelab/plugin.hpp>
 
 namespace kinelab_sync {
 
@@ -43,10 +44,12 @@ kinelab::Points2D resample(const kinelab::Points2D& source, double sync_frame, c
                            std::int64_t max_gap, unsigned threads, ResampleReport& report);
 
 /// resample() of several cameras onto one base at once (one pool of threads for all their
-/// landmarks); `sync_frames` and the returned reports are per camera, in order.
+/// landmarks); `sync_frames` and the returned reports are per camera, in order. With `ctx`,
+/// reports progress per block of landmarks and throws kinelab::Error when a stop is requested.
 std::vector<kinelab::Points2D> resample_cameras(const std::vector<const kinelab::Points2D*>& sources,
                                                 const std::vector<double>& sync_frames, const TimeBase& base,
                                                 std::int64_t max_gap, unsigned threads,
-                                                std::vector<ResampleReport>& reports);
+                                                std::vector<ResampleReport>& reports,
+                                                kinelab::StageContext* ctx = nullptr);
 
 }  // namespace kinelab_sync

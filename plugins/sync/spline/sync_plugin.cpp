@@ -94,7 +94,7 @@ class SyncStage final : public kinelab::Stage {
     std::vector<const kinelab::Points2D*> sources;
     for (const auto& c : cameras) sources.push_back(c.get());
     std::vector<kinelab_sync::ResampleReport> reports;
-    auto resampled = kinelab_sync::resample_cameras(sources, sync, base, max_gap_, ctx.threads(), reports);
+    auto resampled = kinelab_sync::resample_cameras(sources, sync, base, max_gap_, ctx.threads(), reports, &ctx);
     kinelab::Outputs out;
     for (std::size_t i = 0; i < cameras.size(); ++i) {
       const auto& report = reports[i];

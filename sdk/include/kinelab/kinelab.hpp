@@ -5,6 +5,7 @@
 #include "kinelab/data.hpp"
 #include "kinelab/data/body_model.hpp"
 #include "kinelab/error.hpp"
+#include "kinelab/number_text.hpp"
 #include "kinelab/params.hpp"
 #include "kinelab/plugin.hpp"
 #include "kinelab/value.hpp"

@@ -26,6 +26,22 @@ inline char* put_shortest(char* p, double value) {
   return std::to_chars(p, p + kNumberRoom, value).ptr;  // never fails: 24 characters suffice
 }
 
+/// A time in seconds with 15 significant digits, trailing zeros dropped (kinelab::time_text:
+/// a derived time's last bits are rounding noise of t0_s + frame / fps); nothing for NaN.
+inline char* put_time(char* p, double seconds) {
+  if (std::isnan(seconds)) return p;
+  return std::to_chars(p, p + kNumberRoom, seconds, std::chars_format::general, 15).ptr;
+}
+
+/// `seconds` as put_time writes it, read back.
+inline double time_as_written(double seconds) {
+  char buf[kNumberRoom];
+  char* end = put_time(buf, seconds);
+  double back = seconds;
+  std::from_chars(buf, end, back);
+  return back;
+}
+
 /// The shortest form, or nothing for NaN (an empty CSV cell).
 inline char* put_number(char* p, double value) { return std::isnan(value) ? p : put_shortest(p, value); }
 

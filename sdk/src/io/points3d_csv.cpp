@@ -43,14 +43,15 @@ std::string number_text(double v) {
   return s;
 }
 
-/// Largest |t0 + row/fps − time| over the rows, and whether all are equal bit for bit.
+/// Largest |t0 + row/fps − time| over the rows, and whether every time is t0 + row/fps as
+/// the writer writes it (15 significant digits, detail::put_time).
 std::pair<double, bool> time_fit(const std::vector<double>& times, const std::vector<std::int64_t>& rows, double t0,
                                  double fps, std::size_t* worst_row) {
   double worst = 0.0;
   bool exact = true;
   for (std::size_t r = 0; r < times.size(); ++r) {
     const double predicted = t0 + static_cast<double>(rows[r]) / fps;
-    if (predicted != times[r]) exact = false;
+    if (detail::time_as_written(predicted) != times[r]) exact = false;
     const double err = std::fabs(predicted - times[r]);
     if (err > worst) {
       worst = err;
@@ -78,7 +79,7 @@ std::string header_line(const std::vector<std::string>& names) {
 char* put_frame_and_time(char* p, const Points3D& points, Eigen::Index f) {
   p = detail::put_integer(p, points.first_frame + f);
   *p++ = ',';
-  return detail::put_number(p, points.time_s(f));
+  return detail::put_time(p, points.time_s(f));
 }
 constexpr std::size_t kFrameAndTimeChars = 2 * detail::kMaxNumberChars + 1;
 
@@ -214,8 +215,13 @@ Points3D read_points3d_csv(const CsvTable& table, const Points3dReadOptions& opt
     double best_error = std::numeric_limits<double>::infinity();
     for (double c : candidates) {
       if (!(c > 0.0)) continue;
-      const auto [error, exact] = time_fit(times, frames.row_of, points.t0_s, c, nullptr);
+      // time_s holds 15 significant digits: when the first time is first_frame / fps as
+      // written, that (the time base of the frame numbers) is t0, to the last bit.
+      const double t0 = static_cast<double>(points.first_frame) / c;
+      const double t0_c = detail::time_as_written(t0) == times[0] ? t0 : times[0];
+      const auto [error, exact] = time_fit(times, frames.row_of, t0_c, c, nullptr);
       if (exact) {
+        points.t0_s = t0_c;
         points.fps = c;
         best_error = error;
         rep.time_exact = true;
@@ -224,6 +230,7 @@ Points3D read_points3d_csv(const CsvTable& table, const Points3dReadOptions& opt
       if (error < best_error) {
         best_error = error;
         points.fps = c;
+        points.t0_s = t0_c;
       }
     }
     rep.max_time_error_s = best_error;

@@ -8,6 +8,7 @@
 
 #include "kinelab/error.hpp"
 #include "kinelab/io/csv_writer.hpp"
+#include "kinelab/number_text.hpp"
 
 namespace kinelab::io {
 namespace {
@@ -58,7 +59,8 @@ bool same_time_base(const SeriesSet& a, const SeriesSet& b) {
   return std::fabs(t_on_a - b.t0_s) <= 1e-9;
 }
 
-void write_series_csv(std::ostream& out, const std::vector<const SeriesSet*>& sets) {
+void write_series_csv(std::ostream& out, const std::vector<const SeriesSet*>& sets, int decimals) {
+  if (decimals > 15) throw Error("write_series_csv: decimals must be 0..15");
   check_sets(sets);
   const Span span = frame_span(sets);
   const SeriesSet& ref = *sets.front();
@@ -67,15 +69,21 @@ void write_series_csv(std::ostream& out, const std::vector<const SeriesSet*>& se
   for (const auto* set : sets)
     for (const auto& s : set->series) header.push_back(s.name);
   csv.header(header);
+  std::string fixed;
   for (std::int64_t frame = span.first; frame <= span.last; ++frame) {
     csv.cell(frame);
-    csv.cell(ref.t0_s + static_cast<double>(frame - ref.first_frame) / ref.fps);
+    csv.cell(kinelab::time_text(ref.t0_s + static_cast<double>(frame - ref.first_frame) / ref.fps));
     for (const auto* set : sets) {
       const std::int64_t row = frame - set->first_frame;
       const bool inside = row >= 0 && row < set->frames();
       for (Eigen::Index c = 0; c < set->values.cols(); ++c) {
-        if (inside) csv.cell(set->values(row, c));
-        else csv.empty_cell();
+        if (!inside || std::isnan(set->values(row, c))) csv.empty_cell();
+        else if (decimals >= 0) {
+          fixed.clear();
+          append_fixed(fixed, set->values(row, c), decimals);  // as export.csv's positions
+          csv.cell(std::string_view(fixed));
+        }
+        else csv.cell(set->values(row, c));
       }
     }
     csv.end_row();
@@ -89,7 +97,7 @@ void write_series_json(std::ostream& out, const std::vector<const SeriesSet*>& s
   const SeriesSet& ref = *sets.front();
   const double t0 = ref.t0_s + static_cast<double>(span.first - ref.first_frame) / ref.fps;
   out << "{\n  \"file\": " << json_string(csv_file_name) << ",\n  \"fps\": " << number_text(ref.fps)
-      << ",\n  \"t0_s\": " << number_text(t0) << ",\n  \"first_frame\": " << span.first
+      << ",\n  \"t0_s\": " << kinelab::time_text(t0) << ",\n  \"first_frame\": " << span.first
       << ",\n  \"frames\": " << (span.last - span.first + 1) << ",\n  \"columns\": [\n"
       << "    {\"name\": \"frame\", \"unit\": \"1\", \"description\": \"frame number on the capture's time base\"},\n"
       << "    {\"name\": \"time_s\", \"unit\": \"s\", \"description\": \"time of the frame\"}";

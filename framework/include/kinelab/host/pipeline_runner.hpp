@@ -46,7 +46,7 @@ struct RunResult {
 /// Options of a run.
 struct RunOptions {
   unsigned threads = 0;  ///< threads a stage may use; 0 = all hardware threads
-  ProgressOutput progress;  ///< where stages' progress goes (nowhere when its loggers are null)
+  ProgressOutput progress{};  ///< where stages' progress goes (nowhere when its loggers are null)
 };
 
 /// "Points3D: 1200 frames x 15 landmarks at 100 Hz" and the like.

@@ -5,8 +5,10 @@
 /// Points file: header `frame,time_s,<landmark>_X,<landmark>_Y,<landmark>_Z,...`, one row per
 /// frame; positions in metres; an empty cell = missing. `frame` is the frame number on the
 /// capture's time base (Points3D::first_frame + row), `time_s` its time
-/// (Points3D::time_s(row)). Numbers are written in the shortest form that reads back to
-/// the same double, so write → read is exact.
+/// (Points3D::time_s(row)) with 15 significant digits (kinelab::time_text: no float noise
+/// such as 0.22000000000000003). Positions and residuals are written in the shortest form
+/// that reads back to the same double, so write → read is exact; so are fps and t0_s when t0_s
+/// is first_frame / fps (else t0_s comes back to 15 significant digits).
 ///
 /// Residuals file: header `frame,time_s,<landmark>_residual_px,<landmark>_cameras,...`: the
 /// RMS reprojection residual (px; empty when unknown) and the number of cameras used
@@ -42,7 +44,7 @@ struct Points3dReadOptions {
 /// What reading found out about the time base.
 struct Points3dReadReport {
   bool fps_inferred = false;        ///< fps came from time_s
-  bool time_exact = false;          ///< every time_s equals t0_s + row / fps bit for bit
+  bool time_exact = false;          ///< every time_s is t0_s + row / fps as written (15 significant digits)
   double max_time_error_s = 0.0;    ///< largest |time_s − (t0_s + row / fps)|
 };
 

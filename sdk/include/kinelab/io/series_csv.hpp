@@ -22,9 +22,12 @@ KINELAB_SDK_EXPORT bool same_time_base(const SeriesSet& a, const SeriesSet& b);
 
 /// Writes the sets (non-empty, all on one time base, distinct series names) as one table
 /// over frames min(first_frame) .. max(last frame). time_s of a frame is
-/// t0_s + (frame − first_frame) / fps of the first set. Throws kinelab::Error when the sets
-/// are empty, do not share a time base, repeat a series name, or the stream fails.
-KINELAB_SDK_EXPORT void write_series_csv(std::ostream& out, const std::vector<const SeriesSet*>& sets);
+/// t0_s + (frame − first_frame) / fps of the first set, written with 15 significant digits
+/// (kinelab::time_text). Values are written in the shortest form that reads back exactly, or
+/// with `decimals` (0..15) digits after the point when >= 0. Throws kinelab::Error when the
+/// sets are empty, do not share a time base, repeat a series name, or the stream fails.
+KINELAB_SDK_EXPORT void write_series_csv(std::ostream& out, const std::vector<const SeriesSet*>& sets,
+                                         int decimals = -1);
 
 /// Writes the JSON sidecar of that table:
 /// {"file": ..., "fps": ..., "t0_s": ..., "first_frame": ..., "frames": ...,
