@@ -11,9 +11,9 @@ target_link_libraries(kinelab_io_plugin_harness PUBLIC kinelab_test_support PRIV
 kinelab_add_test(io_plugin_test
   SOURCES input_points2d_test.cpp input_dltdv_test.cpp input_deeplabcut_test.cpp sync_spline_test.cpp
           sync_spline_reference_test.cpp fill_spline_test.cpp export_csv_test.cpp
-          export_csv_numbers_test.cpp
+          export_csv_numbers_test.cpp progress_and_stop_test.cpp
   LIBRARIES kinelab_io_plugin_harness)
-add_dependencies(io_plugin_test ${_io_plugins})
+add_dependencies(io_plugin_test ${_io_plugins} filter_butterworth)
 
 kinelab_add_test(io_pipeline_test SOURCES pipeline_test.cpp)
 add_dependencies(io_pipeline_test ${_io_plugins})
