@@ -210,7 +210,11 @@ RunResult run_pipeline(const ValidatedPipeline& pipeline, OutputFolder& out, con
     rec.duration_s = std::chrono::duration<double>(clock::now() - start).count();
     // Whatever the stage did after a stop request (return early, throw), its outputs are
     // not used and the run ends here.
-    if (stop_requested()) return interrupted(result, vs, info, run_start, &rec);
+    if (stop_requested()) {
+      rec.error = failure;  // what the stage threw when it saw the request, if anything
+      rec.error_type = failure_type;
+      return interrupted(result, vs, info, run_start, &rec);
+    }
     if (!failure.empty()) {
       rec.error = failure;
       rec.error_type = failure_type;

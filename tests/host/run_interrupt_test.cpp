@@ -128,6 +128,11 @@ TEST_P(HostRunInterrupt, StopsTheStageExits130LeavesNoTempFileAndMarksRunJson) {
   EXPECT_EQ(rec.at("stages.0.status"), "ok");
   EXPECT_EQ(rec.at("stages.1.id"), "slow");
   EXPECT_EQ(rec.at("stages.1.status"), "interrupted");
+  // Stopped inside a writer, the stage threw (recorded); between two files it returned.
+  if (rec.count("stages.1.error")) {
+    EXPECT_EQ(rec.at("stages.1.error"), "stopped while writing slow.csv");
+    EXPECT_EQ(rec.at("stages.1.error_type"), "kinelab::Error");
+  }
   EXPECT_FALSE(fs::exists(dir / "out/points.csv"));
   EXPECT_NE(read_file(dir / "out/run.log").find(message), std::string::npos);
   // Any slow.csv in place is a whole file (2000 lines), never a partial one.
