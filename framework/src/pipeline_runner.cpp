@@ -154,7 +154,8 @@ std::string summarize(const Data& data) {
             << p->width_px << "x" << p->height_px << " px, " << (p->is_video() ? "video" : "image files");
         else if constexpr (std::is_same_v<T, AnalogSet>)
           s << ": " << p->channel_count() << " channels x " << p->samples() << " samples at "
-            << number_text(p->rate_hz) << " Hz, " << p->force_plates.size() << " force plates";
+            << number_text(p->rate_hz) << " Hz, " << p->force_plates.size()
+            << (p->force_plates.size() == 1 ? " force plate" : " force plates");
       },
       data);
   return s.str();

@@ -5,6 +5,8 @@
 
 #include <kinelab/data.hpp>
 
+#include "kinelab/host/pipeline_runner.hpp"
+
 namespace {
 
 using kinelab::DataKind;
@@ -100,6 +102,30 @@ TEST(DataKinds, AnalogSetChannelsAndForcePlates) {
   EXPECT_FALSE(a.index("EMG2").has_value());
   EXPECT_DOUBLE_EQ(a.time_s(100), 0.0);
   EXPECT_EQ(a.force_plates[0].origin_m, Eigen::Vector3d::Zero());
+}
+
+TEST(DataKinds, RunJsonSummariesCoverTheNewKinds) {
+  auto video = std::make_shared<kinelab::ImageSequence>();
+  video->camera = "cam1";
+  video->video_file = "cam1.mp4";
+  video->frame_count = 250;
+  video->fps = 50.0;
+  video->width_px = 1920;
+  video->height_px = 1080;
+  EXPECT_EQ(kinelab::host::summarize(kinelab::Data(std::shared_ptr<const kinelab::ImageSequence>(video))),
+            "ImageSequence 'cam1': 250 frames at 50 Hz, 1920x1080 px, video");
+  auto analog = std::make_shared<kinelab::AnalogSet>();
+  analog->rate_hz = 1000.0;
+  analog->channels = {{"Fz1", "N", ""}, {"EMG1", "V", ""}};
+  analog->values.setZero(3000, 2);
+  analog->force_plates.resize(1);
+  EXPECT_EQ(kinelab::host::summarize(kinelab::Data(std::shared_ptr<const kinelab::AnalogSet>(analog))),
+            "Analog: 2 channels x 3000 samples at 1000 Hz, 1 force plate");
+  // Rates print as the shortest exact text, not with 6 digits or float noise.
+  auto points = std::make_shared<kinelab::Points3D>();
+  points->fps = 60000.0 / 1001.0;
+  EXPECT_EQ(kinelab::host::summarize(kinelab::Data(std::shared_ptr<const kinelab::Points3D>(points))),
+            "Points3D: 0 frames x 0 landmarks at 59.94005994005994 Hz");
 }
 
 }  // namespace
