@@ -32,8 +32,8 @@ void check_sets(const std::vector<const SeriesSet*>& sets) {
   std::set<std::string> names;
   for (const auto* set : sets) {
     if (!same_time_base(*sets.front(), *set))
-      throw Error("write_series_csv: the series sets are not on one time base (fps " + std::to_string(set->fps) +
-                  " vs " + std::to_string(sets.front()->fps) + ")");
+      throw Error("write_series_csv: the series sets are not on one time base (fps " + kinelab::number_text(set->fps) +
+                  " vs " + kinelab::number_text(sets.front()->fps) + ")");
     if (set->values.cols() != static_cast<Eigen::Index>(set->series.size()))
       throw Error("write_series_csv: a set has " + std::to_string(set->values.cols()) + " value columns for " +
                   std::to_string(set->series.size()) + " series");

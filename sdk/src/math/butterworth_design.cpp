@@ -6,6 +6,7 @@
 
 #include "kinelab/error.hpp"
 #include "kinelab/math/butterworth.hpp"
+#include "kinelab/number_text.hpp"
 
 namespace kinelab::math {
 namespace {
@@ -38,10 +39,10 @@ ButterworthDesign design_zero_lag_butterworth(int total_order, double cutoff_hz,
     throw Error("the zero-lag Butterworth order must be even and at least 2 (it is the total of "
                 "both passes), got " + std::to_string(total_order));
   if (!(std::isfinite(sample_rate_hz) && sample_rate_hz > 0.0))
-    throw Error("the sample rate must be positive, got " + std::to_string(sample_rate_hz) + " Hz");
+    throw Error("the sample rate must be positive, got " + number_text(sample_rate_hz) + " Hz");
   if (!(cutoff_hz > 0.0 && cutoff_hz < sample_rate_hz / 2.0))
-    throw Error("the cutoff " + std::to_string(cutoff_hz) + " Hz must lie in (0, " +
-                std::to_string(sample_rate_hz / 2.0) + ") Hz, below the Nyquist frequency");
+    throw Error("the cutoff " + number_text(cutoff_hz) + " Hz must lie in (0, " +
+                number_text(sample_rate_hz / 2.0) + ") Hz, below the Nyquist frequency");
 
   ButterworthDesign d;
   d.total_order = total_order;

@@ -7,13 +7,14 @@
 
 #include "kinelab/error.hpp"
 #include "kinelab/math/sample_runs.hpp"
+#include "kinelab/number_text.hpp"
 
 namespace kinelab::math {
 namespace {
 
 void check_step(double step_s) {
   if (!(std::isfinite(step_s) && step_s > 0.0))
-    throw Error("finite differences need a positive sample step, got " + std::to_string(step_s) + " s");
+    throw Error("finite differences need a positive sample step, got " + number_text(step_s) + " s");
 }
 
 }  // namespace

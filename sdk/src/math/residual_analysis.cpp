@@ -8,19 +8,20 @@
 #include "kinelab/error.hpp"
 #include "kinelab/math/butterworth.hpp"
 #include "kinelab/math/sample_runs.hpp"
+#include "kinelab/number_text.hpp"
 
 namespace kinelab::math {
 namespace {
 
 void check_options(const ResidualAnalysisOptions& o, double sample_rate_hz) {
   if (!(std::isfinite(sample_rate_hz) && sample_rate_hz > 0.0))
-    throw Error("residual analysis needs a positive sample rate, got " + std::to_string(sample_rate_hz) + " Hz");
+    throw Error("residual analysis needs a positive sample rate, got " + number_text(sample_rate_hz) + " Hz");
   if (o.total_order < 2 || o.total_order % 2 != 0)
     throw Error("residual analysis: the filter order must be even and >= 2, got " + std::to_string(o.total_order));
   if (o.steps < 10) throw Error("residual analysis: steps must be >= 10, got " + std::to_string(o.steps));
   if (!(o.tail_from > 0.0 && o.tail_from < o.tail_to && o.tail_to < 1.0))
     throw Error("residual analysis: the noise tail must satisfy 0 < tail_from < tail_to < 1 (fractions of "
-                "the Nyquist frequency), got " + std::to_string(o.tail_from) + " .. " + std::to_string(o.tail_to));
+                "the Nyquist frequency), got " + number_text(o.tail_from) + " .. " + number_text(o.tail_to));
 }
 
 }  // namespace
@@ -83,18 +84,18 @@ ResidualAnalysis residual_analysis(const std::vector<Eigen::VectorXd>& channels,
     for (Eigen::Index i = 0; i < c.size(); ++i)
       if (std::isfinite(c[i])) scale = std::max(scale, std::abs(c[i]));
   if (ra.residual.front() <= 1e-10 * scale || ra.residual.front() == 0.0) {
-    ra.failure = "the signal does not vary (residual " + std::to_string(ra.residual.front()) +
+    ra.failure = "the signal does not vary (residual " + number_text(ra.residual.front()) +
                  " at the lowest cutoff): there is nothing to filter";
     return ra;
   }
   const double a = ra.noise_rms;
   if (!(a > 0.0)) {
-    ra.failure = "the noise tail of the residual extrapolates to " + std::to_string(a) +
+    ra.failure = "the noise tail of the residual extrapolates to " + number_text(a) +
                  " at 0 Hz (no noise to separate from the signal)";
     return ra;
   }
   if (ra.residual.front() <= a) {
-    ra.failure = "the residual at the lowest cutoff (" + std::to_string(ra.cutoff_hz.front()) +
+    ra.failure = "the residual at the lowest cutoff (" + number_text(ra.cutoff_hz.front()) +
                  " Hz) is already at the noise level: the signal has no content below the noise tail";
     return ra;
   }
@@ -105,7 +106,7 @@ ResidualAnalysis residual_analysis(const std::vector<Eigen::VectorXd>& channels,
     ra.chosen_cutoff_hz = f0 + (r0 - a) / (r0 - r1) * (f1 - f0);
     return ra;
   }
-  ra.failure = "the residual never falls to the noise level " + std::to_string(a);
+  ra.failure = "the residual never falls to the noise level " + number_text(a);
   return ra;
 }
 
