@@ -6,6 +6,7 @@
 #include "kinelab/data/body_model.hpp"
 #include "kinelab/description.hpp"
 #include "kinelab/error.hpp"
+#include "kinelab/number_text.hpp"
 #include "kinelab/params.hpp"
 #include "kinelab/plugin.hpp"
 #include "kinelab/suggest.hpp"
