@@ -105,6 +105,10 @@ std::vector<PortSpec> ports(const Value& decl, const std::string& key) {
 
 PluginInfo declaration_of(const Value& d) {
   PluginInfo info;
+  // The layout size the plugin was compiled with: check_declaration refuses a stranger.
+  const Value& size = field(d, "struct_size");
+  if (!size.is_integer() || size.as_integer() < 0) bad("'struct_size' is not a non-negative integer");
+  info.struct_size = static_cast<std::uint32_t>(size.as_integer());
   info.name = text(d, "name");
   info.kind = enum_named<PluginKind>(text(d, "kind"), "plugin kind");
   info.version = text(d, "version");
@@ -262,6 +266,7 @@ ManifestCheck check_manifest(const std::filesystem::path& library) {
 }
 
 std::optional<std::string> declaration_difference(const PluginInfo& a, const PluginInfo& b) {
+  if (a.struct_size != b.struct_size) return std::string("struct_size");
   if (a.name != b.name) return std::string("name");
   if (a.kind != b.kind) return std::string("kind");
   if (a.version != b.version) return std::string("version");

@@ -29,6 +29,9 @@ function(kinelab_add_plugin target)
   if(TARGET kinelab_manifest)  # in the SDK's own tree: the tool is built first
     add_dependencies(${target} kinelab_manifest)
   endif()
+  # A new tool writes other manifests: relink (and so re-run the step above) when it changes,
+  # or an updated SDK would leave every plugin with a stale manifest.
+  set_property(TARGET ${target} APPEND PROPERTY LINK_DEPENDS $<TARGET_FILE:kinelab::manifest>)
   target_link_libraries(${target} PRIVATE kinelab::sdk ${ARG_LIBRARIES})
   if(TARGET kinelab_warnings)
     target_link_libraries(${target} PRIVATE kinelab_warnings)

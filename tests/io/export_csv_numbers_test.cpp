@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <kinelab/io/csv_table.hpp>
+#include <kinelab/number_text.hpp>
 #include <kinelab/io/points3d_csv.hpp>
 
 #include "io_fixture.hpp"

@@ -111,7 +111,7 @@ void write_ports(std::ostream& s, const std::vector<PortSpec>& ports) {
 }
 
 void write_declaration(std::ostream& s, const PluginInfo& info) {
-  s << "{\n    \"name\": " << json_string(info.name) << ",\n    \"kind\": " << json_string(to_string(info.kind))
+  s << "{\n    \"struct_size\": " << info.struct_size << ",\n    \"name\": " << json_string(info.name) << ",\n    \"kind\": " << json_string(to_string(info.kind))
     << ",\n    \"version\": " << json_string(info.version) << ",\n    \"summary\": " << json_string(info.summary)
     << ",\n    \"doc\": " << json_string(info.doc) << ",\n    \"needs_model\": " << (info.needs_model ? "true" : "false")
     << ",\n    \"inputs\": ";
