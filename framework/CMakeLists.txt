@@ -5,8 +5,9 @@ add_library(kinelab_host STATIC ${KINELAB_HOST_SOURCES})
 target_include_directories(kinelab_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(kinelab_host
   PUBLIC kinelab::sdk yaml-cpp spdlog::spdlog
-  PRIVATE kinelab_warnings)
-target_compile_definitions(kinelab_host PRIVATE KINELAB_VERSION="${PROJECT_VERSION}")
+  PRIVATE ${CMAKE_DL_LIBS} Threads::Threads kinelab_warnings)
+# Boost.DLL (plugin_registry) with std::filesystem paths and std::error_code.
+target_compile_definitions(kinelab_host PRIVATE KINELAB_VERSION="${PROJECT_VERSION}" BOOST_DLL_USE_STD_FS)
 set_target_properties(kinelab_host PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_executable(kinelab src/main.cpp)

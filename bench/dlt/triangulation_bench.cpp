@@ -32,6 +32,8 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
 
+#include "math/triangulation_kernel.hpp"  // which kernel ran (internal to the toolkit)
+
 namespace {
 
 namespace dlt = kinelab::dlt;
@@ -254,7 +256,7 @@ int main(int argc, char** argv) {
       "\nTriangulation of %lld point-frames (kinelab kernel: %s); kinelab computes the RMS residual and cameras "
       "used, OpenCV neither.\nwall = elapsed seconds, cpu = process CPU seconds (all threads). OpenCV for 4, 8 and 16 "
       "cameras: per-point cv::SVD::solveZ (no N-view function in OpenCV core).\n",
-      static_cast<long long>(kPoints), std::string(dlt::triangulation_kernel()).c_str());
+      static_cast<long long>(kPoints), std::string(dlt::detail::triangulation_kernel()).c_str());
   std::printf("%-5s %11s %11s %11s %11s %11s %11s | %11s %11s %11s %10s\n", "cams", "kl 1T wall", "kl 1T cpu",
               ("kl " + std::to_string(hw) + "T wall").c_str(), "cv wall", "cv cpu", "numpy wall", "xCV wall",
               "xCV 1T cpu", "xnumpy", "numpy diff");

@@ -28,10 +28,13 @@ std::optional<std::string> abi_mismatch(const AbiRecord& plugin, const AbiRecord
   if (plugin.sdk_major != host.sdk_major)
     return "built for kinelab SDK " + std::to_string(plugin.sdk_major) + ".x, this host is SDK " +
            std::to_string(host.sdk_major) + ".x; rebuild the plugin against this SDK";
-  if (plugin.sdk_minor > host.sdk_minor)
-    return "built for kinelab SDK " + std::to_string(plugin.sdk_major) + "." +
-           std::to_string(plugin.sdk_minor) + ", newer than this host's " +
-           std::to_string(host.sdk_major) + "." + std::to_string(host.sdk_minor);
+  // While the major is 0 every minor is breaking (0.x makes no promise between minors);
+  // from 1.0 on a plugin of an older minor of the same major keeps working in a newer host.
+  const bool minor_ok = host.sdk_major == 0 ? plugin.sdk_minor == host.sdk_minor : plugin.sdk_minor <= host.sdk_minor;
+  if (!minor_ok)
+    return "built for kinelab SDK " + std::to_string(plugin.sdk_major) + "." + std::to_string(plugin.sdk_minor) +
+           ", this host is SDK " + std::to_string(host.sdk_major) + "." + std::to_string(host.sdk_minor) +
+           "; rebuild the plugin against this SDK";
   if (compiler_text(plugin) != compiler_text(host))
     return "built with " + compiler_text(plugin) + ", this host with " + compiler_text(host) +
            "; rebuild the plugin with the host's compiler";

@@ -4,7 +4,8 @@
 // general kernel), on any thread split, for unrolled (2-4) and runtime (5, 6) camera counts,
 // with missing observations, weights and camera dropping. ctest runs this binary once per
 // kernel (KINELAB_TRIANGULATION_KERNEL = auto, avx512, avx2, baseline), so each instruction
-// set is compared with the general kernel, and hence with the others, on this machine.
+// set is compared with the general kernel, and hence with the others, on this machine. The
+// kernel switch is not public API: this test reaches it through the toolkit's internal header.
 #include <cstdio>
 #include <cstdlib>
 #include <ostream>
@@ -17,6 +18,7 @@
 #include <kinelab/error.hpp>
 #include <kinelab/math/dlt.hpp>
 
+#include "math/triangulation_kernel.hpp"  // internal to the toolkit (sdk/src, this test's include path only)
 #include "synthetic_cameras.hpp"
 
 namespace kinelab::test {
@@ -106,7 +108,7 @@ TEST_P(DenseKernel, GivesEveryPointTheBitsOfTriangulatePoint) {
   Points3D one, two;
   for (Points3D* p : {&one, &two}) {
     for (Eigen::Index l = 0; l < landmarks; ++l) p->landmarks.push_back("p" + std::to_string(l));
-    p->resize_for_overwrite(frames);
+    p->resize_missing(frames);
     // Garbage in every cell: triangulate_tracks must set each one (missing points included).
     p->xyz_m.setConstant(12345.0);
     p->residual_px.setConstant(-1.0);
@@ -140,7 +142,7 @@ TEST_P(DenseKernel, GivesEveryPointTheBitsOfTriangulatePoint) {
       ASSERT_EQ(one.residual_px(f, l), r.residual_px) << "frame " << f << " landmark " << l;
     }
   std::printf("%d cameras (%s kernel)%s, max_residual %.1f px: %lld solved, %lld with a camera dropped, %lld missing\n",
-              k.cams, std::string(dlt::triangulation_kernel()).c_str(), k.weighted ? ", weighted" : "",
+              k.cams, std::string(dlt::detail::triangulation_kernel()).c_str(), k.weighted ? ", weighted" : "",
               k.max_residual_px, static_cast<long long>(solved), static_cast<long long>(dropped),
               static_cast<long long>(missing));
   // The data must exercise what it is meant to: most points solved, some missing (5% NaN per
@@ -160,6 +162,17 @@ TEST_P(DenseKernel, GivesEveryPointTheBitsOfTriangulatePoint) {
                (one.residual_px.array().isNaN() && two.residual_px.array().isNaN()))
                   .all());
   EXPECT_EQ(one.cameras_used, two.cameras_used);
+  // The overload that returns a new Points3D (sized without a fill, as reconstruct.dlt uses
+  // it) gives the same bits too.
+  const Points3D fresh = dlt::triangulate_tracks(tc, cap.views, weights, opt, 2, one.landmarks, frames);
+  ASSERT_EQ(fresh.landmarks, one.landmarks);
+  ASSERT_EQ(fresh.frames(), frames);
+  EXPECT_TRUE(
+      (fresh.xyz_m.array() == one.xyz_m.array() || (fresh.xyz_m.array().isNaN() && one.xyz_m.array().isNaN())).all());
+  EXPECT_TRUE((fresh.residual_px.array() == one.residual_px.array() ||
+               (fresh.residual_px.array().isNaN() && one.residual_px.array().isNaN()))
+                  .all());
+  EXPECT_EQ(fresh.cameras_used, one.cameras_used);
 }
 
 constexpr double kNoLimit = std::numeric_limits<double>::infinity();
@@ -178,15 +191,15 @@ TEST(DltKernelChoice, HonoursKinelabTriangulationKernel) {
   const bool avx512 = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq");
   const bool avx2 = __builtin_cpu_supports("avx2");
   if (want.empty() || want == "auto") {
-    EXPECT_EQ(dlt::triangulation_kernel(), avx512 ? "avx512" : avx2 ? "avx2" : "baseline");
+    EXPECT_EQ(dlt::detail::triangulation_kernel(), avx512 ? "avx512" : avx2 ? "avx2" : "baseline");
   } else if (want == "avx512" || want == "avx2" || want == "baseline") {
     if ((want == "avx512" && !avx512) || (want == "avx2" && !avx2))
-      GTEST_SKIP() << "this CPU has no " << want << "; the kernel falls back to " << dlt::triangulation_kernel();
-    EXPECT_EQ(dlt::triangulation_kernel(), want);
+      GTEST_SKIP() << "this CPU has no " << want << "; the kernel falls back to " << dlt::detail::triangulation_kernel();
+    EXPECT_EQ(dlt::detail::triangulation_kernel(), want);
   } else {
     // An unknown name is refused, by triangulation_kernel() and by triangulate_tracks.
     try {
-      dlt::triangulation_kernel();
+      dlt::detail::triangulation_kernel();
       FAIL() << "no refusal for KINELAB_TRIANGULATION_KERNEL=" << want;
     } catch (const DataError& e) {
       EXPECT_EQ(std::string(e.what()), "KINELAB_TRIANGULATION_KERNEL=" + want +

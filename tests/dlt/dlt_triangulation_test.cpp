@@ -269,7 +269,7 @@ TEST(DltTriangulation, TracksEqualPointByPointWithAnyThreadCount) {
   Points3D one, two;
   for (Points3D* p : {&one, &two}) {
     p->landmarks = {"a", "b", "c", "d", "e"};
-    p->resize_for_overwrite(frames);
+    p->resize_missing(frames);
     // Garbage in every cell: triangulate_tracks must set each one (missing points included).
     p->xyz_m.setConstant(12345.0);
     p->residual_px.setConstant(-1.0);

@@ -1,1 +1,2 @@
-kinelab_add_test(hurdling_pipeline_test SOURCES hurdling_pipeline_test.cpp)
+kinelab_add_test(hurdling_pipeline_test SOURCES hurdling_pipeline_test.cpp
+  LIBRARIES kinelab::toolkit)

@@ -3,16 +3,19 @@
 # in-process (plugin_harness); pipeline tests run the CLI.
 set(_io_plugins input_points2d input_dltdv input_deeplabcut input_points3d sync_spline fill_spline export_csv)
 
-kinelab_add_test(io_csv_test SOURCES csv_table_test.cpp csv_writer_test.cpp fixed_point_text_test.cpp points3d_csv_test.cpp)
-kinelab_add_test(io_spline_test SOURCES cubic_spline_test.cpp)
+kinelab_add_test(io_csv_test SOURCES csv_table_test.cpp csv_writer_test.cpp fixed_point_text_test.cpp points3d_csv_test.cpp
+  LIBRARIES kinelab::toolkit)
+kinelab_add_test(io_spline_test SOURCES cubic_spline_test.cpp
+  LIBRARIES kinelab::toolkit)
 
 add_library(kinelab_io_plugin_harness STATIC plugin_harness.cpp)
 target_link_libraries(kinelab_io_plugin_harness PUBLIC kinelab_test_support PRIVATE kinelab_warnings)
 kinelab_add_test(io_plugin_test
   SOURCES input_points2d_test.cpp input_dltdv_test.cpp input_deeplabcut_test.cpp sync_spline_test.cpp
           sync_spline_reference_test.cpp fill_spline_test.cpp export_csv_test.cpp
-  LIBRARIES kinelab_io_plugin_harness)
+  LIBRARIES kinelab::toolkit kinelab_io_plugin_harness)
 add_dependencies(io_plugin_test ${_io_plugins})
 
-kinelab_add_test(io_pipeline_test SOURCES pipeline_test.cpp)
+kinelab_add_test(io_pipeline_test SOURCES pipeline_test.cpp
+  LIBRARIES kinelab::toolkit)
 add_dependencies(io_pipeline_test ${_io_plugins})

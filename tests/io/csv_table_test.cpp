@@ -1,4 +1,5 @@
 // The CSV reader: values, missing cells, and the file:line messages of malformed files.
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -101,7 +102,7 @@ TEST(CsvTable, ShortDecimalsEqualFromChars) {
   for (std::size_t i = 0; i < cells.size(); ++i) {
     double expected = 0.0;
     std::from_chars(cells[i].data(), cells[i].data() + cells[i].size(), expected);
-    ASSERT_EQ(std::memcmp(&expected, &t.values[i], sizeof(double)), 0) << cells[i];
+    ASSERT_EQ(std::memcmp(&expected, &t.values()[i], sizeof(double)), 0) << cells[i];
   }
 }
 
@@ -172,9 +173,9 @@ TEST(CsvTable, ThreadsGiveTheSameTableAndTheFirstError) {
   ASSERT_EQ(par.rows, 100000u);
   EXPECT_EQ(par.rows, one.rows);
   EXPECT_EQ(par.line_numbers, one.line_numbers);
-  ASSERT_EQ(par.values.size(), one.values.size());
-  for (std::size_t i = 0; i < one.values.size(); ++i)
-    ASSERT_TRUE(par.values[i] == one.values[i] || (std::isnan(par.values[i]) && std::isnan(one.values[i]))) << i;
+  ASSERT_EQ(par.values().size(), one.values().size());
+  for (std::size_t i = 0; i < one.values().size(); ++i)
+    ASSERT_TRUE(par.values()[i] == one.values()[i] || (std::isnan(par.values()[i]) && std::isnan(one.values()[i]))) << i;
   EXPECT_EQ(par.at(99999, 0), 99999.0);
   EXPECT_EQ(par.where(99999), one.where(99999));
 
@@ -225,7 +226,7 @@ TEST(CsvTable, ReadsMappedFilesPipesAndEmptyFilesAlike) {
   const auto mapped = kinelab::io::read_csv(dir / "big.csv", two_threads);
   const auto parsed = kinelab::io::parse_csv(text, "big.csv");
   ASSERT_EQ(mapped.rows, 20000u);
-  EXPECT_TRUE(mapped.values == parsed.values);
+  EXPECT_TRUE(std::ranges::equal(mapped.values(), parsed.values()));
   EXPECT_EQ(mapped.line_numbers, parsed.line_numbers);
 
   const auto fifo = dir / "pipe.csv";
@@ -233,7 +234,7 @@ TEST(CsvTable, ReadsMappedFilesPipesAndEmptyFilesAlike) {
   std::thread writer([&] { kinelab::test::write_file(fifo, text); });
   const auto piped = kinelab::io::read_csv(fifo);
   writer.join();
-  EXPECT_TRUE(piped.values == parsed.values);
+  EXPECT_TRUE(std::ranges::equal(piped.values(), parsed.values()));
 
   kinelab::test::write_file(dir / "empty.csv", "");
   try {

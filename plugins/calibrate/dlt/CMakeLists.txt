@@ -1,1 +1,2 @@
-kinelab_add_plugin(calibrate_dlt SOURCES dlt_plugin.cpp calibration_points_csv.cpp calibration_report.cpp)
+kinelab_add_plugin(calibrate_dlt SOURCES dlt_plugin.cpp calibration_points_csv.cpp calibration_report.cpp
+  LIBRARIES kinelab::toolkit)

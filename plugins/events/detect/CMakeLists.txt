@@ -1,2 +1,3 @@
 kinelab_add_plugin(events_detect
-  SOURCES detect_plugin.cpp contact_events.cpp)
+  SOURCES detect_plugin.cpp contact_events.cpp
+  LIBRARIES kinelab::toolkit)

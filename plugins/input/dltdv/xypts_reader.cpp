@@ -136,11 +136,12 @@ std::vector<kinelab::Points2D> read_xypts(const kinelab::io::CsvTable& table, co
     if (const auto it = options.image_height_px.find(p.camera); it != options.image_height_px.end())
       p.image_height_px = it->second;
     const auto cams_z = static_cast<std::size_t>(cams);
+    const auto values = table.values();  // one span for the loops (at() is for a few cells)
     for (Eigen::Index t = 0; t < tracks; ++t) {
       const std::size_t base = (static_cast<std::size_t>(t) * cams_z + static_cast<std::size_t>(k)) * 2;
       const std::size_t cx = layout.columns[base], cy = layout.columns[base + 1];
       for (std::size_t r = 0; r < table.rows; ++r) {
-        const double x = table.at(r, cx), y = table.at(r, cy);
+        const double x = values[r * table.columns + cx], y = values[r * table.columns + cy];
         if (std::isnan(x) || std::isnan(y)) continue;
         const auto row = static_cast<Eigen::Index>(r);
         p.uv_px(row, 2 * t) = x + u_offset;

@@ -44,34 +44,35 @@ class ReconstructDltStage final : public kinelab::Stage {
                         "); weights are per camera of the points inputs");
       weights[c] = w;
     }
-    auto out = std::make_shared<kinelab::Points3D>();
+    std::vector<std::string> landmarks;
     std::unordered_map<std::string, Eigen::Index> index;
     for (const auto& v : views)
       for (const auto& l : v->landmarks)
-        if (index.emplace(l, static_cast<Eigen::Index>(out->landmarks.size())).second) out->landmarks.push_back(l);
+        if (index.emplace(l, static_cast<Eigen::Index>(landmarks.size())).second) landmarks.push_back(l);
     std::vector<dlt::TrackView> tracks(views.size());
-    std::vector<int> seen_by(out->landmarks.size(), 0);
+    std::vector<int> seen_by(landmarks.size(), 0);
     for (std::size_t c = 0; c < views.size(); ++c) {
       tracks[c].uv_px = views[c]->uv_px.data();
       tracks[c].row_stride = views[c]->uv_px.cols();
-      tracks[c].u_column.assign(out->landmarks.size(), -1);
+      tracks[c].u_column.assign(landmarks.size(), -1);
       for (std::size_t k = 0; k < views[c]->landmarks.size(); ++k) {
         const Eigen::Index l = index.at(views[c]->landmarks[k]);
         tracks[c].u_column[static_cast<std::size_t>(l)] = 2 * static_cast<Eigen::Index>(k);
         ++seen_by[static_cast<std::size_t>(l)];
       }
     }
-    for (std::size_t l = 0; l < out->landmarks.size(); ++l)
+    for (std::size_t l = 0; l < landmarks.size(); ++l)
       if (seen_by[l] < options_.min_cameras)
-        ctx.log().warn("landmark '" + out->landmarks[l] + "' is in " + std::to_string(seen_by[l]) +
+        ctx.log().warn("landmark '" + landmarks[l] + "' is in " + std::to_string(seen_by[l]) +
                        " camera(s) only, fewer than min_cameras = " + std::to_string(options_.min_cameras) +
                        "; it stays missing");
 
+    // Sized by the toolkit without a fill: the triangulation sets every cell.
+    auto out = std::make_shared<kinelab::Points3D>(dlt::triangulate_tracks(
+        cameras, tracks, weights, options_, ctx.threads(), std::move(landmarks), views.front()->frames()));
     out->fps = views.front()->fps;
     out->t0_s = views.front()->t0_s;
     out->first_frame = views.front()->first_frame;
-    out->resize_for_overwrite(views.front()->frames());  // triangulate_tracks sets every cell
-    dlt::triangulate_tracks(cameras, tracks, weights, options_, ctx.threads(), *out);
     log_summary(*out, ctx);
     kinelab::Outputs outputs;
     outputs.add("points", std::shared_ptr<const kinelab::Points3D>(std::move(out)));

@@ -10,7 +10,7 @@
 #include <thread>
 #include <vector>
 
-#include <kinelab/io/uninitialized_allocator.hpp>
+#include "uninitialized_allocator.hpp"
 #include <kinelab/math/cubic_spline.hpp>
 
 namespace kinelab_sync {
@@ -43,7 +43,7 @@ inline void prefetch_block(const double* p, Eigen::Index count, bool for_writing
 }
 
 /// Storage that is written before it is read: not zeroed when it grows.
-using Column = std::vector<double, kinelab::io::UninitializedAllocator<double>>;
+using Column = std::vector<double, UninitializedAllocator<double>>;
 
 /// One landmark of a block: its knots and its resampled columns.
 struct LandmarkColumns {

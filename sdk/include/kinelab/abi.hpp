@@ -1,8 +1,9 @@
 #pragma once
 /// \file
 /// The ABI record every kinelab plugin exports. The host reads it *before* it calls
-/// anything in the library (the OBS model) and refuses a library built for another SDK
-/// major version, compiler, C++ library ABI or Eigen configuration.
+/// anything in the library (the OBS model) and refuses a library built for an SDK version
+/// this host cannot load (see abi_mismatch), another compiler, C++ library ABI or Eigen
+/// configuration.
 
 #include <cstdint>
 #include <optional>
@@ -71,8 +72,15 @@ constexpr AbiRecord current_abi_record() {
 }
 
 /// Why a plugin's record is not loadable by a host with record `host`, or nothing when
-/// it is. The reason is one line, e.g. "built for kinelab SDK 2.x, this host is SDK 1.x".
-/// A plugin built against an older minor version of the same major is accepted.
+/// it is. The reason is one line, e.g. "built for kinelab SDK 0.2, this host is SDK 0.3;
+/// rebuild the plugin against this SDK".
+///
+/// The version rule: the majors must be equal. While the major is 0, every minor is
+/// breaking: the minors must be equal too (a 0.2 plugin is refused by a 0.3 host and a 0.4
+/// plugin as well). From 1.0 on, a plugin built for an older minor of the same major is
+/// accepted (a 1.2 plugin loads into a 1.3 host), a newer minor is refused. The CMake package
+/// version file (SameMinorVersion while the major is 0, then SameMajorVersion) and the
+/// library's SOVERSION (major.minor while the major is 0, then the major) say the same.
 KINELAB_SDK_EXPORT std::optional<std::string> abi_mismatch(const AbiRecord& plugin,
                                                            const AbiRecord& host);
 

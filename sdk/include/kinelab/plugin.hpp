@@ -13,6 +13,14 @@
 #include <vector>
 
 #include <boost/config.hpp>
+// BOOST_DLL_ALIAS (alias.hpp) uses nothing of a filesystem, but alias.hpp includes
+// boost/dll/config.hpp, which pulls in Boost.Filesystem's headers unless
+// BOOST_DLL_USE_STD_FS is defined. Defining it here keeps a plugin's build free of
+// Boost.Filesystem and of a compile definition on kinelab::sdk; the host defines it itself
+// (PRIVATE) for the Boost.DLL loader it uses.
+#ifndef BOOST_DLL_USE_STD_FS
+#define BOOST_DLL_USE_STD_FS
+#endif
 #include <boost/dll/alias.hpp>
 
 #include "kinelab/abi.hpp"

@@ -12,6 +12,7 @@
 #include <functional>
 #include <memory>
 #include <thread>
+#include <utility>
 
 #include "file_view.hpp"
 #include "kinelab/error.hpp"
@@ -260,6 +261,58 @@ struct ParsedPart {
 
 }  // namespace
 
+/// The numbers of a table: rows × columns doubles, allocated without zeroing (the parser
+/// writes every value; the pages are first touched by the parsing threads).
+struct CsvTable::Values {
+  std::unique_ptr<double[]> data;
+  std::size_t size = 0;  ///< values in use (the allocation may hold more, for skipped lines)
+
+  explicit Values(std::size_t room) : data(std::make_unique_for_overwrite<double[]>(room)), size(room) {}
+  Values(const Values& other) : Values(other.size) { std::copy_n(other.data.get(), size, data.get()); }
+};
+
+CsvTable::CsvTable() = default;
+CsvTable::CsvTable(const CsvTable& other)
+    : source(other.source),
+      headers(other.headers),
+      rows(other.rows),
+      columns(other.columns),
+      line_numbers(other.line_numbers),
+      text_columns(other.text_columns),
+      text(other.text),
+      values_(other.values_ ? std::make_unique<Values>(*other.values_) : nullptr) {}
+CsvTable::CsvTable(CsvTable&& other) noexcept
+    : source(std::move(other.source)),
+      headers(std::move(other.headers)),
+      rows(std::exchange(other.rows, 0)),
+      columns(std::exchange(other.columns, 0)),
+      line_numbers(std::move(other.line_numbers)),
+      text_columns(std::move(other.text_columns)),
+      text(std::move(other.text)),
+      values_(std::move(other.values_)) {}
+CsvTable& CsvTable::operator=(const CsvTable& other) {
+  if (this != &other) *this = CsvTable(other);
+  return *this;
+}
+CsvTable& CsvTable::operator=(CsvTable&& other) noexcept {
+  if (this == &other) return *this;
+  source = std::move(other.source);
+  headers = std::move(other.headers);
+  rows = std::exchange(other.rows, 0);
+  columns = std::exchange(other.columns, 0);
+  line_numbers = std::move(other.line_numbers);
+  text_columns = std::move(other.text_columns);
+  text = std::move(other.text);
+  values_ = std::move(other.values_);
+  return *this;
+}
+CsvTable::~CsvTable() = default;
+
+std::span<const double> CsvTable::values() const {
+  if (!values_) return {};
+  return {values_->data.get(), values_->size};
+}
+
 const std::vector<std::string>& CsvTable::names() const {
   static const std::vector<std::string> none;
   return headers.empty() ? none : headers.back();
@@ -361,7 +414,8 @@ CsvTable parse_csv(std::string_view text, std::string source, const CsvReadOptio
     line_base += newlines;
     room += newlines + 1;
   }
-  table.values.resize(room * table.columns);
+  table.values_ = std::make_unique<CsvTable::Values>(room * table.columns);
+  double* const values = table.values_->data.get();
   table.line_numbers.resize(room);
   const auto& names = table.names();
   auto parse_part = [&](ParsedPart& part) {
@@ -373,7 +427,7 @@ CsvTable parse_csv(std::string_view text, std::string source, const CsvReadOptio
       while (lines.next(l, n)) {
         if (blank_line(l)) continue;
         parse_row(l, table.columns, options.delimiter, table.text_columns, names, table.source, n,
-                  table.values.data() + row * table.columns, part.text);
+                  values + row * table.columns, part.text);
         table.line_numbers[row++] = n;
       }
       part.rows = row - part.first_row;
@@ -394,7 +448,7 @@ CsvTable parse_csv(std::string_view text, std::string source, const CsvReadOptio
   std::size_t rows = 0;
   for (auto& part : parsed) {
     if (part.first_row != rows) {
-      std::memmove(table.values.data() + rows * table.columns, table.values.data() + part.first_row * table.columns,
+      std::memmove(values + rows * table.columns, values + part.first_row * table.columns,
                    part.rows * table.columns * sizeof(double));
       std::memmove(table.line_numbers.data() + rows, table.line_numbers.data() + part.first_row,
                    part.rows * sizeof(std::size_t));
@@ -403,7 +457,7 @@ CsvTable parse_csv(std::string_view text, std::string source, const CsvReadOptio
     if (table.text.empty()) table.text = std::move(part.text);
     else for (auto& t : part.text) table.text.push_back(std::move(t));
   }
-  table.values.resize(rows * table.columns);
+  table.values_->size = rows * table.columns;
   table.line_numbers.resize(rows);
   table.rows = table.line_numbers.size();
   return table;

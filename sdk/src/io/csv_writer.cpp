@@ -1,6 +1,7 @@
 #include "kinelab/io/csv_writer.hpp"
 
 #include <cmath>
+#include <memory>
 #include <ostream>
 
 #include "kinelab/error.hpp"
@@ -42,10 +43,26 @@ void append_cell_text(std::string& out, std::string_view text, char delimiter) {
   out.push_back('"');
 }
 
+/// The writer's stream, buffer and row state.
+struct CsvWriter::Impl {
+  Impl(std::ostream& o, char d, std::size_t bytes) : out(o), delimiter(d), buffer_bytes(bytes) {
+    buffer.reserve(buffer_bytes + 4096);
+  }
+  /// The delimiter before every cell but a row's first.
+  void separate() {
+    if (!first_in_row) buffer.push_back(delimiter);
+    first_in_row = false;
+  }
+
+  std::ostream& out;
+  char delimiter;
+  std::size_t buffer_bytes;
+  std::string buffer;
+  bool first_in_row = true;
+};
+
 CsvWriter::CsvWriter(std::ostream& out, char delimiter, std::size_t buffer_bytes)
-    : out_(out), delimiter_(delimiter), buffer_bytes_(buffer_bytes) {
-  buffer_.reserve(buffer_bytes_ + 4096);
-}
+    : impl_(std::make_unique<Impl>(out, delimiter, buffer_bytes)) {}
 
 CsvWriter::~CsvWriter() = default;
 
@@ -54,12 +71,38 @@ void CsvWriter::header(const std::vector<std::string>& names) {
   end_row();
 }
 
-void CsvWriter::flush() {
-  if (!buffer_.empty()) {
-    out_.write(buffer_.data(), static_cast<std::streamsize>(buffer_.size()));
-    buffer_.clear();
-  }
-  if (!out_) throw Error("CSV output failed (disk full or the file could not be written)");
+void CsvWriter::cell(double value) {
+  impl_->separate();
+  append_number(impl_->buffer, value);
 }
+
+void CsvWriter::cell(std::int64_t value) {
+  impl_->separate();
+  append_number(impl_->buffer, value);
+}
+
+void CsvWriter::cell(std::string_view text) {
+  impl_->separate();
+  append_cell_text(impl_->buffer, text, impl_->delimiter);
+}
+
+void CsvWriter::empty_cell() { impl_->separate(); }
+
+void CsvWriter::end_row() {
+  impl_->buffer.push_back('\n');
+  impl_->first_in_row = true;
+  if (impl_->buffer.size() >= impl_->buffer_bytes) flush();
+}
+
+void CsvWriter::flush() {
+  auto& w = *impl_;
+  if (!w.buffer.empty()) {
+    w.out.write(w.buffer.data(), static_cast<std::streamsize>(w.buffer.size()));
+    w.buffer.clear();
+  }
+  if (!w.out) throw Error("CSV output failed (disk full or the file could not be written)");
+}
+
+void CsvWriter::finish() { flush(); }
 
 }  // namespace kinelab::io

@@ -26,8 +26,9 @@ FrameRows frame_rows(const CsvTable& table, std::size_t column) {
   std::int64_t previous = 0;
   // 2^53: beyond it a double no longer holds every whole number.
   constexpr double kMaxFrame = 9007199254740992.0;
+  const auto values = table.values();  // one span for the loop (at() is for a few cells)
   for (std::size_t r = 0; r < table.rows; ++r) {
-    const double v = table.at(r, column);
+    const double v = values[r * table.columns + column];
     if (std::isnan(v)) throw DataError(table.where(r) + ": the frame column " + name + " is empty");
     if (v != std::floor(v) || std::fabs(v) > kMaxFrame)
       throw DataError(table.where(r) + ": frame number " + frame_text(v) + " in column " + name +

@@ -192,8 +192,9 @@ Points3D read_points3d_csv(const CsvTable& table, const Points3dReadOptions& opt
     points.t0_s = static_cast<double>(points.first_frame) / points.fps;
   } else {
     std::vector<double> times(table.rows);
+    const auto values = table.values();  // one span for the loop (at() is for a few cells)
     for (std::size_t r = 0; r < table.rows; ++r) {
-      times[r] = table.at(r, 1);
+      times[r] = values[r * table.columns + 1];
       if (std::isnan(times[r])) throw DataError(table.where(r) + ": time_s is empty");
     }
     points.t0_s = times[0];
@@ -284,14 +285,15 @@ void read_residuals_csv(const CsvTable& table, Points3D& points) {
   }
   const auto frames = frame_rows(table, 0);
   for (std::size_t r = 0; r < table.rows; ++r) {
+    const auto cells = table.row(r);
     const std::int64_t row = frames.first_frame + frames.row_of[r] - points.first_frame;
     if (row < 0 || row >= points.frames())
       throw DataError(table.where(r) + ": frame " + std::to_string(frames.first_frame + frames.row_of[r]) +
                       " is not among the points file's frames " + std::to_string(points.first_frame) + ".." +
                       std::to_string(points.first_frame + points.frames() - 1));
     for (Eigen::Index l = 0; l < n; ++l) {
-      points.residual_px(row, l) = table.at(r, residual_col[static_cast<std::size_t>(l)]);
-      const double cams = table.at(r, cameras_col[static_cast<std::size_t>(l)]);
+      points.residual_px(row, l) = cells[residual_col[static_cast<std::size_t>(l)]];
+      const double cams = cells[cameras_col[static_cast<std::size_t>(l)]];
       if (std::isnan(cams)) {
         points.cameras_used(row, l) = 0;
       } else {

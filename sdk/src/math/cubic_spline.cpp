@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <string>
 
 #include "kinelab/error.hpp"
@@ -30,6 +31,41 @@ double value_at(const Piece& p, double t_end, double y_end, double x) {
 
 }  // namespace
 
+/// The knots, values, second derivatives and the factorised system of a spline.
+struct NaturalCubicSpline::Impl {
+  /// Factorises the tridiagonal system of the knots t_ (Thomas algorithm).
+  void factorise();
+  /// Second derivatives and power-form coefficients for the values y_ (after factorise).
+  void solve();
+  /// Interval i with t_i <= x < t_{i+1}, clamped to [0, n−2].
+  std::size_t interval(double x) const;
+
+  std::vector<double> t_, y_, m_;
+  std::vector<double> inv_h_;    // 1 / h_i per interval
+  std::vector<double> sup_;      // Thomas algorithm's modified super-diagonal c'_i
+  std::vector<double> inv_den_;  // Thomas algorithm's 1 / (modified diagonal) per row
+};
+
+NaturalCubicSpline::NaturalCubicSpline() : impl_(std::make_unique<Impl>()) {}
+NaturalCubicSpline::NaturalCubicSpline(std::span<const double> t, std::span<const double> y) : NaturalCubicSpline() {
+  fit(t, y);
+}
+NaturalCubicSpline::NaturalCubicSpline(const NaturalCubicSpline& other) : impl_(std::make_unique<Impl>(*other.impl_)) {}
+NaturalCubicSpline::NaturalCubicSpline(NaturalCubicSpline&&) noexcept = default;
+NaturalCubicSpline& NaturalCubicSpline::operator=(const NaturalCubicSpline& other) {
+  if (this == &other) return *this;
+  if (impl_) *impl_ = *other.impl_;  // reuses this spline's storage
+  else impl_ = std::make_unique<Impl>(*other.impl_);  // this one was moved from
+  return *this;
+}
+NaturalCubicSpline& NaturalCubicSpline::operator=(NaturalCubicSpline&&) noexcept = default;
+NaturalCubicSpline::~NaturalCubicSpline() = default;
+
+std::size_t NaturalCubicSpline::knots() const { return impl_->t_.size(); }
+double NaturalCubicSpline::front() const { return impl_->t_.front(); }
+double NaturalCubicSpline::back() const { return impl_->t_.back(); }
+const std::vector<double>& NaturalCubicSpline::second_derivatives() const { return impl_->m_; }
+
 void NaturalCubicSpline::fit(std::span<const double> t, std::span<const double> y) {
   const std::size_t n = t.size();
   if (y.size() != n)
@@ -39,28 +75,30 @@ void NaturalCubicSpline::fit(std::span<const double> t, std::span<const double> 
     if (!(t[i + 1] > t[i]))
       throw Error("NaturalCubicSpline: knots must increase (t[" + std::to_string(i + 1) + "] <= t[" +
                   std::to_string(i) + "])");
-  t_.assign(t.begin(), t.end());
-  y_.assign(y.begin(), y.end());
-  factorise();
-  solve();
+  impl_->t_.assign(t.begin(), t.end());
+  impl_->y_.assign(y.begin(), y.end());
+  impl_->factorise();
+  impl_->solve();
 }
 
-void NaturalCubicSpline::fit_on_knots_of(const NaturalCubicSpline& other, std::span<const double> y) {
+void NaturalCubicSpline::fit_on_knots_of(const NaturalCubicSpline& other_spline, std::span<const double> y) {
+  const Impl& other = *other_spline.impl_;
+  Impl& self = *impl_;
   if (other.t_.size() < 2) throw Error("NaturalCubicSpline::fit_on_knots_of: the other spline is not fitted");
   if (y.size() != other.t_.size())
     throw Error("NaturalCubicSpline::fit_on_knots_of: " + std::to_string(other.t_.size()) + " knots but " +
                 std::to_string(y.size()) + " values");
-  if (this != &other) {
-    t_ = other.t_;
-    inv_h_ = other.inv_h_;
-    sup_ = other.sup_;
-    inv_den_ = other.inv_den_;
+  if (&self != &other) {
+    self.t_ = other.t_;
+    self.inv_h_ = other.inv_h_;
+    self.sup_ = other.sup_;
+    self.inv_den_ = other.inv_den_;
   }
-  y_.assign(y.begin(), y.end());
-  solve();
+  self.y_.assign(y.begin(), y.end());
+  self.solve();
 }
 
-void NaturalCubicSpline::factorise() {
+void NaturalCubicSpline::Impl::factorise() {
   // Rows i = 1..n-2 of h_{i-1} M_{i-1} + 2(h_{i-1} + h_i) M_i + h_i M_{i+1} = r_i, with
   // M_0 = M_{n-1} = 0 dropping the first sub- and the last super-diagonal term. Forward
   // elimination depends on the knots only: c'_i = h_i / den_i, den_i = 2(h_{i-1} + h_i) - h_{i-1} c'_{i-1}.
@@ -100,7 +138,7 @@ void NaturalCubicSpline::factorise() {
   }
 }
 
-void NaturalCubicSpline::solve() {
+void NaturalCubicSpline::Impl::solve() {
   const std::size_t n = t_.size();
   m_.assign(n, 0.0);
   if (n > 2) {  // n == 2: M_0 = M_1 = 0, the straight line
@@ -122,7 +160,7 @@ void NaturalCubicSpline::solve() {
   }
 }
 
-std::size_t NaturalCubicSpline::interval(double x) const {
+std::size_t NaturalCubicSpline::Impl::interval(double x) const {
   const auto it = std::upper_bound(t_.begin(), t_.end(), x);
   const auto idx = static_cast<std::size_t>(it - t_.begin());
   if (idx == 0) return 0;
@@ -130,34 +168,37 @@ std::size_t NaturalCubicSpline::interval(double x) const {
 }
 
 double NaturalCubicSpline::operator()(double x) const {
-  if (t_.size() < 2) throw Error("NaturalCubicSpline: evaluated before fit");
-  const std::size_t i = interval(x);
-  return value_at(piece(t_, y_, m_, inv_h_, i), t_[i + 1], y_[i + 1], x);
+  const Impl& s = *impl_;
+  if (s.t_.size() < 2) throw Error("NaturalCubicSpline: evaluated before fit");
+  const std::size_t i = s.interval(x);
+  return value_at(piece(s.t_, s.y_, s.m_, s.inv_h_, i), s.t_[i + 1], s.y_[i + 1], x);
 }
 
 double NaturalCubicSpline::derivative(double x) const {
-  if (t_.size() < 2) throw Error("NaturalCubicSpline: evaluated before fit");
-  const Piece p = piece(t_, y_, m_, inv_h_, interval(x));
+  const Impl& s = *impl_;
+  if (s.t_.size() < 2) throw Error("NaturalCubicSpline: evaluated before fit");
+  const Piece p = piece(s.t_, s.y_, s.m_, s.inv_h_, s.interval(x));
   const double d = x - p.t;
   return p.b + d * (2.0 * p.c + 3.0 * d * p.e);
 }
 
 void NaturalCubicSpline::evaluate_sorted(std::span<const double> x, std::span<double> out) const {
-  if (t_.size() < 2) throw Error("NaturalCubicSpline: evaluated before fit");
+  const Impl& s = *impl_;
+  if (s.t_.size() < 2) throw Error("NaturalCubicSpline: evaluated before fit");
   if (out.size() != x.size())
     throw Error("NaturalCubicSpline::evaluate_sorted: " + std::to_string(x.size()) + " points but " +
                 std::to_string(out.size()) + " outputs");
   if (x.empty()) return;
-  std::size_t i = interval(x[0]);
-  const std::size_t last = t_.size() - 2;
-  Piece p = piece(t_, y_, m_, inv_h_, i);
+  std::size_t i = s.interval(x[0]);
+  const std::size_t last = s.t_.size() - 2;
+  Piece p = piece(s.t_, s.y_, s.m_, s.inv_h_, i);
   for (std::size_t k = 0; k < x.size(); ++k) {
-    if (i < last && x[k] >= t_[i + 1]) {
+    if (i < last && x[k] >= s.t_[i + 1]) {
       do ++i;
-      while (i < last && x[k] >= t_[i + 1]);
-      p = piece(t_, y_, m_, inv_h_, i);  // only the pieces evaluated are ever formed
+      while (i < last && x[k] >= s.t_[i + 1]);
+      p = piece(s.t_, s.y_, s.m_, s.inv_h_, i);  // only the pieces evaluated are ever formed
     }
-    out[k] = value_at(p, t_[i + 1], y_[i + 1], x[k]);
+    out[k] = value_at(p, s.t_[i + 1], s.y_[i + 1], x[k]);
   }
 }
 

@@ -26,6 +26,7 @@
 
 #include "dlt_lens_inline.hpp"
 #include "dlt_triangulation_dense.hpp"
+#include "triangulation_kernel.hpp"
 #include "kinelab/error.hpp"
 #include "kinelab/math/dlt.hpp"
 
@@ -496,7 +497,7 @@ void triangulate_tracks(std::span<const TriangulationCamera> cameras, std::span<
   const int floor_cameras = std::max(options.min_cameras, 2);
 
   if (dense_layout(cameras, tracks, landmarks)) {
-    triangulation_kernel();  // refuses an unknown KINELAB_TRIANGULATION_KERNEL before any thread starts
+    detail::triangulation_kernel();  // refuses an unknown KINELAB_TRIANGULATION_KERNEL before any thread starts
     // One stream of points; thread chunks are whole blocks of 8 (the widest kernel's).
     const detail::DenseJob job{ncam, cams, w, base, xyz, residual, used, &options};
     split_work(frames * landmarks, 8, threads, [&job](Eigen::Index p0, Eigen::Index p1) { detail::triangulate_dense(job, p0, p1); });
@@ -505,6 +506,22 @@ void triangulate_tracks(std::span<const TriangulationCamera> cameras, std::span<
   const RowsJob job{ncam, cams, w, base, stride, column, landmarks, xyz, residual, used, &options, floor_cameras};
   split_work(frames, 1, threads, [&job](Eigen::Index f0, Eigen::Index f1) { triangulate_rows(job, f0, f1); },
              std::max<Eigen::Index>(landmarks, 1));
+}
+
+Points3D triangulate_tracks(std::span<const TriangulationCamera> cameras, std::span<const TrackView> tracks,
+                            std::span<const double> weights, const TriangulationOptions& options, unsigned threads,
+                            std::vector<std::string> landmarks, Eigen::Index frames) {
+  if (frames < 0) throw DataError("triangulate_tracks: " + std::to_string(frames) + " frames");
+  Points3D out;
+  out.landmarks = std::move(landmarks);
+  // Sized, not filled: the triangulation below sets every cell (missing points included),
+  // so a NaN fill first would only be written over.
+  const Eigen::Index n = out.landmark_count();
+  out.xyz_m.resize(frames, 3 * n);
+  out.residual_px.resize(frames, n);
+  out.cameras_used.resize(frames, n);
+  triangulate_tracks(cameras, tracks, weights, options, threads, out);
+  return out;
 }
 
 }  // namespace kinelab::dlt

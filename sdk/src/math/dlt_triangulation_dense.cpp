@@ -240,14 +240,10 @@ const KernelChoice& kernel_choice() {
 
 void triangulate_dense(const DenseJob& job, Eigen::Index p0, Eigen::Index p1) { kernel_choice().kernel(job, p0, p1); }
 
-}  // namespace kinelab::dlt::detail
-
-namespace kinelab::dlt {
-
 std::string_view triangulation_kernel() {
-  const auto& choice = detail::kernel_choice();
+  const auto& choice = kernel_choice();
   if (!choice.error.empty()) throw DataError(choice.error);
   return choice.name;
 }
 
-}  // namespace kinelab::dlt
+}  // namespace kinelab::dlt::detail

@@ -59,14 +59,6 @@ struct Points3D {
     residual_px.setConstant(frames, landmark_count(), nan);
     cameras_used.setZero(frames, landmark_count());
   }
-  /// Allocates `frames` rows for the current landmarks without setting them: for a writer
-  /// that sets every cell (dlt::triangulate_tracks), which would overwrite the fill of
-  /// resize_missing.
-  void resize_for_overwrite(Eigen::Index frames) {
-    xyz_m.resize(frames, 3 * landmark_count());
-    residual_px.resize(frames, landmark_count());
-    cameras_used.resize(frames, landmark_count());
-  }
 };
 
 }  // namespace kinelab

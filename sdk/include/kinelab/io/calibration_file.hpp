@@ -42,24 +42,24 @@
 #include <vector>
 
 #include "kinelab/data/calibration.hpp"
-#include "kinelab/sdk_export.hpp"
+#include "kinelab/toolkit_export.hpp"
 
 namespace kinelab::io {
 
 /// Writes `set` (its cameras) as calibration.yaml format 1.
-KINELAB_SDK_EXPORT void write_calibration_yaml(std::ostream& out, const CameraSet& set);
+KINELAB_TOOLKIT_EXPORT void write_calibration_yaml(std::ostream& out, const CameraSet& set);
 /// Parses calibration.yaml text; `source` names it in messages.
-KINELAB_SDK_EXPORT CameraSet parse_calibration_yaml(std::string_view text, const std::string& source);
+KINELAB_TOOLKIT_EXPORT CameraSet parse_calibration_yaml(std::string_view text, const std::string& source);
 /// Reads a calibration.yaml file.
-KINELAB_SDK_EXPORT CameraSet read_calibration_yaml(const std::filesystem::path& file);
+KINELAB_TOOLKIT_EXPORT CameraSet read_calibration_yaml(const std::filesystem::path& file);
 
 /// Writes the 11 DLT coefficients of every camera, one column per camera, in the order of
 /// `set.cameras`. Lens terms of 16-parameter cameras are not representable and are left out.
-KINELAB_SDK_EXPORT void write_dlt_coefs_csv(std::ostream& out, const CameraSet& set);
+KINELAB_TOOLKIT_EXPORT void write_dlt_coefs_csv(std::ostream& out, const CameraSet& set);
 /// Reads a DLTdv coefficient file; camera k (column k) is named `camera_names[k]`, or
 /// "cam<k+1>" when `camera_names` is empty. Throws DataError when the file does not have
 /// 11 rows, a cell is not a number, or the names do not match the columns.
-KINELAB_SDK_EXPORT CameraSet read_dlt_coefs_csv(const std::filesystem::path& file,
+KINELAB_TOOLKIT_EXPORT CameraSet read_dlt_coefs_csv(const std::filesystem::path& file,
                                                 const std::vector<std::string>& camera_names = {});
 
 }  // namespace kinelab::io

@@ -20,13 +20,14 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
-#include "kinelab/io/uninitialized_allocator.hpp"
-#include "kinelab/sdk_export.hpp"
+#include "kinelab/toolkit_export.hpp"
 
 namespace kinelab::io {
 
@@ -38,42 +39,68 @@ struct CsvReadOptions {
   unsigned threads = 1;                   ///< parse with up to this many threads (files over 1 MiB per thread)
 };
 
+class CsvTable;
+
+/// Parses CSV `text`; `source` names it in messages. Throws DataError when malformed.
+KINELAB_TOOLKIT_EXPORT CsvTable parse_csv(std::string_view text, std::string source,
+                                      const CsvReadOptions& options = {});
+
 /// A CSV file read into memory: header rows and a row-major matrix of numbers.
-struct KINELAB_SDK_EXPORT CsvTable {
+///
+/// The numbers are owned by the table and seen through values() / row(): their storage is
+/// the SDK's own (filled by the parser in place, never zeroed first) and not part of the
+/// API. Loops over many cells take values() or row() once and index the span; at() and
+/// row_data() are for a few cells.
+class KINELAB_TOOLKIT_EXPORT CsvTable {
+ public:
   std::string source;                             ///< file name used in messages
   std::vector<std::vector<std::string>> headers;  ///< header rows (the last one names the columns)
   std::size_t rows = 0;                           ///< number of data rows
   std::size_t columns = 0;                        ///< number of columns
-  /// rows × columns, row-major, NaN = missing (the parser writes every value, so the
-  /// storage is not zeroed first).
-  std::vector<double, UninitializedAllocator<double>> values;
   std::vector<std::size_t> line_numbers;          ///< 1-based file line of each data row
   std::vector<std::size_t> text_columns;          ///< as in CsvReadOptions, sorted
   std::vector<std::string> text;                  ///< rows × text_columns.size(), row-major
 
+  /// An empty table (no rows, no values).
+  CsvTable();
+  /// A copy of `other`, values included.
+  CsvTable(const CsvTable& other);
+  /// Takes over `other`'s values (no copy); `other` is left empty.
+  CsvTable(CsvTable&& other) noexcept;
+  /// Copies `other`.
+  CsvTable& operator=(const CsvTable& other);
+  /// Takes over `other`'s values.
+  CsvTable& operator=(CsvTable&& other) noexcept;
+  ~CsvTable();
+
+  /// rows × columns values, row-major, NaN = missing.
+  std::span<const double> values() const;
+  /// The `columns` values of data row `row`.
+  std::span<const double> row(std::size_t row) const { return values().subspan(row * columns, columns); }
+  /// Value of `row`, `column` (NaN = missing).
+  double at(std::size_t row, std::size_t column) const { return values()[row * columns + column]; }
+  /// Pointer to the first value of `row` (`columns` values follow).
+  const double* row_data(std::size_t row) const { return values().data() + row * columns; }
   /// Column names: the last header row (empty when header_rows was 0).
   const std::vector<std::string>& names() const;
-  /// Value of `row`, `column` (NaN = missing).
-  double at(std::size_t row, std::size_t column) const { return values[row * columns + column]; }
-  /// Pointer to the first value of `row` (`columns` values follow).
-  const double* row_data(std::size_t row) const { return values.data() + row * columns; }
   /// Text of a text column (`column` must be one of text_columns).
   const std::string& text_at(std::size_t row, std::size_t column) const;
   /// Index of the column named `name` in the last header row, or nothing.
   std::optional<std::size_t> column(std::string_view name) const;
   /// "source:line" of data row `row`, the prefix of a DataError message.
   std::string where(std::size_t row) const;
+
+ private:
+  friend CsvTable parse_csv(std::string_view text, std::string source, const CsvReadOptions& options);
+  struct Values;                   // the numbers' storage (filled in place by parse_csv)
+  std::unique_ptr<Values> values_;  // pimpl: null while the table has no values
 };
 
 /// Reads and parses `file`. The file name (as given) names the file in messages.
 /// Throws DataError when the file cannot be read or is malformed.
-KINELAB_SDK_EXPORT CsvTable read_csv(const std::filesystem::path& file, const CsvReadOptions& options = {});
-
-/// Parses CSV `text`; `source` names it in messages. Throws DataError when malformed.
-KINELAB_SDK_EXPORT CsvTable parse_csv(std::string_view text, std::string source,
-                                      const CsvReadOptions& options = {});
+KINELAB_TOOLKIT_EXPORT CsvTable read_csv(const std::filesystem::path& file, const CsvReadOptions& options = {});
 
 /// Reads a whole file into a string (one read). Throws DataError when it cannot.
-KINELAB_SDK_EXPORT std::string read_text_file(const std::filesystem::path& file);
+KINELAB_TOOLKIT_EXPORT std::string read_text_file(const std::filesystem::path& file);
 
 }  // namespace kinelab::io

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "kinelab/io/csv_table.hpp"
-#include "kinelab/sdk_export.hpp"
+#include "kinelab/toolkit_export.hpp"
 
 namespace kinelab::io {
 
@@ -24,6 +24,6 @@ struct FrameRows {
 /// the table has no data rows, a frame cell is empty or not a whole number, frame numbers
 /// do not increase, or they jump so far that the frames would need over 10× the file's
 /// rows plus 100000 (almost always a typo in a frame number).
-KINELAB_SDK_EXPORT FrameRows frame_rows(const CsvTable& table, std::size_t column);
+KINELAB_TOOLKIT_EXPORT FrameRows frame_rows(const CsvTable& table, std::size_t column);
 
 }  // namespace kinelab::io

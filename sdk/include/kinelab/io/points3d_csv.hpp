@@ -18,7 +18,7 @@
 
 #include "kinelab/data/points3d.hpp"
 #include "kinelab/io/csv_table.hpp"
-#include "kinelab/sdk_export.hpp"
+#include "kinelab/toolkit_export.hpp"
 
 namespace kinelab::io {
 
@@ -26,11 +26,11 @@ namespace kinelab::io {
 /// (the output is the same for any number). `decimals` >= 0 writes positions with that many
 /// digits after the point (6 = micrometres) instead of the exact shortest form.
 /// Throws kinelab::Error when the stream fails.
-KINELAB_SDK_EXPORT void write_points3d_csv(std::ostream& out, const Points3D& points, unsigned threads = 1,
+KINELAB_TOOLKIT_EXPORT void write_points3d_csv(std::ostream& out, const Points3D& points, unsigned threads = 1,
                                            int decimals = -1);
 /// Writes the residuals file of `points` to `out` (same rules as write_points3d_csv;
 /// `decimals` applies to the residuals in px).
-KINELAB_SDK_EXPORT void write_residuals_csv(std::ostream& out, const Points3D& points, unsigned threads = 1,
+KINELAB_TOOLKIT_EXPORT void write_residuals_csv(std::ostream& out, const Points3D& points, unsigned threads = 1,
                                             int decimals = -1);
 
 /// How to read a points file.
@@ -53,12 +53,12 @@ struct Points3dReadReport {
 /// 1/1000 Hz, the NTSC form n·1000/1001, and the estimate itself that reproduces every
 /// time_s bit for bit, else the one with the smallest deviation if that is under 1 µs.
 /// Throws DataError ("file:line: ...") for a malformed header, frame or time column.
-KINELAB_SDK_EXPORT Points3D read_points3d_csv(const CsvTable& table, const Points3dReadOptions& options,
+KINELAB_TOOLKIT_EXPORT Points3D read_points3d_csv(const CsvTable& table, const Points3dReadOptions& options,
                                               Points3dReadReport* report = nullptr);
 
 /// Fills `points.residual_px` and `points.cameras_used` from a residuals table (written by
 /// write_residuals_csv) for the landmarks and frames of `points`. Throws DataError when a
 /// landmark's columns are missing or a frame lies outside `points`' frames.
-KINELAB_SDK_EXPORT void read_residuals_csv(const CsvTable& table, Points3D& points);
+KINELAB_TOOLKIT_EXPORT void read_residuals_csv(const CsvTable& table, Points3D& points);
 
 }  // namespace kinelab::io

@@ -12,28 +12,28 @@
 #include <vector>
 
 #include "kinelab/data/series.hpp"
-#include "kinelab/sdk_export.hpp"
+#include "kinelab/toolkit_export.hpp"
 
 namespace kinelab::io {
 
 /// True when `a` and `b` can share one table: the same fps (relative difference under
 /// 1e-12) and the same time for the same frame number (within 1 ns).
-KINELAB_SDK_EXPORT bool same_time_base(const SeriesSet& a, const SeriesSet& b);
+KINELAB_TOOLKIT_EXPORT bool same_time_base(const SeriesSet& a, const SeriesSet& b);
 
 /// Writes the sets (non-empty, all on one time base, distinct series names) as one table
 /// over frames min(first_frame) .. max(last frame). time_s of a frame is
 /// t0_s + (frame − first_frame) / fps of the first set. Throws kinelab::Error when the sets
 /// are empty, do not share a time base, repeat a series name, or the stream fails.
-KINELAB_SDK_EXPORT void write_series_csv(std::ostream& out, const std::vector<const SeriesSet*>& sets);
+KINELAB_TOOLKIT_EXPORT void write_series_csv(std::ostream& out, const std::vector<const SeriesSet*>& sets);
 
 /// Writes the JSON sidecar of that table:
 /// {"file": ..., "fps": ..., "t0_s": ..., "first_frame": ..., "frames": ...,
 ///  "columns": [{"name": "frame", "unit": "1", "description": ...},
 ///              {"name": "time_s", "unit": "s", ...}, {"name": <series>, "unit": ..., ...}]}
-KINELAB_SDK_EXPORT void write_series_json(std::ostream& out, const std::vector<const SeriesSet*>& sets,
+KINELAB_TOOLKIT_EXPORT void write_series_json(std::ostream& out, const std::vector<const SeriesSet*>& sets,
                                           const std::string& csv_file_name);
 
 /// `text` as a JSON string literal (quoted, with escapes).
-KINELAB_SDK_EXPORT std::string json_string(const std::string& text);
+KINELAB_TOOLKIT_EXPORT std::string json_string(const std::string& text);
 
 }  // namespace kinelab::io

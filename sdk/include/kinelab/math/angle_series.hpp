@@ -24,7 +24,7 @@
 #include "kinelab/data/points3d.hpp"
 #include "kinelab/data/series.hpp"
 #include "kinelab/math/euler.hpp"
-#include "kinelab/sdk_export.hpp"
+#include "kinelab/toolkit_export.hpp"
 
 namespace kinelab::math {
 
@@ -37,17 +37,17 @@ enum class SampleStatus {
 };
 
 /// The value written to `<name>_flag` series: 0 measured, 1 singular (interpolated), 2 missing.
-KINELAB_SDK_EXPORT double flag_value(SampleStatus status);
+KINELAB_TOOLKIT_EXPORT double flag_value(SampleStatus status);
 
 /// `angle_rad` moved by the multiple of 2π that brings it nearest `reference_rad`.
-KINELAB_SDK_EXPORT double nearest_turn(double angle_rad, double reference_rad);
+KINELAB_TOOLKIT_EXPORT double nearest_turn(double angle_rad, double reference_rad);
 
 /// Unwraps `angles_rad` in place (see the file comment); NaN samples are skipped and stay NaN.
-KINELAB_SDK_EXPORT void unwrap_angles(Eigen::Ref<Eigen::VectorXd> angles_rad);
+KINELAB_TOOLKIT_EXPORT void unwrap_angles(Eigen::Ref<Eigen::VectorXd> angles_rad);
 
 /// Of the two solutions of `canonical_rad` (euler.hpp), each moved by 2π multiples next to
 /// `previous_rad`, the one nearest `previous_rad` (see the file comment).
-KINELAB_SDK_EXPORT Eigen::Vector3d continue_euler(EulerSequence sequence, const Eigen::Vector3d& previous_rad,
+KINELAB_TOOLKIT_EXPORT Eigen::Vector3d continue_euler(EulerSequence sequence, const Eigen::Vector3d& previous_rad,
                                                   const Eigen::Vector3d& canonical_rad);
 
 /// Fills the `singular` samples of `values` (frames × columns) in place. Each maximal run of
@@ -57,23 +57,23 @@ KINELAB_SDK_EXPORT Eigen::Vector3d continue_euler(EulerSequence sequence, const 
 /// frame, singular frames keep their values when all finite (the caller's best value) and
 /// become `missing` (NaN) otherwise. Returns the statuses after filling.
 /// Throws kinelab::Error when `status` and `values` have different numbers of frames.
-KINELAB_SDK_EXPORT std::vector<SampleStatus> interpolate_singular(Eigen::Ref<Eigen::MatrixXd> values,
+KINELAB_TOOLKIT_EXPORT std::vector<SampleStatus> interpolate_singular(Eigen::Ref<Eigen::MatrixXd> values,
                                                                   std::vector<SampleStatus> status);
 
 /// One line for the log: how many frames are singular (interpolated, flag 1) and missing
 /// (NaN, flag 2), with their frame numbers (row + first_frame) as ranges, e.g.
 /// "3 of 120 frames interpolated (flag 1): 17-19; 0 missing". Empty when all are measured.
-KINELAB_SDK_EXPORT std::string summarize_status(const std::vector<SampleStatus>& status, std::int64_t first_frame);
+KINELAB_TOOLKIT_EXPORT std::string summarize_status(const std::vector<SampleStatus>& status, std::int64_t first_frame);
 
 /// An empty SeriesSet on the time base of `points` (fps, t0_s, first_frame) with
 /// `points.frames()` rows and no columns yet.
-KINELAB_SDK_EXPORT SeriesSet series_on_time_base(const Points3D& points);
+KINELAB_TOOLKIT_EXPORT SeriesSet series_on_time_base(const Points3D& points);
 
 /// Appends column `info` with `values` to `set`. Throws kinelab::Error when the lengths differ.
-KINELAB_SDK_EXPORT void append_series(SeriesSet& set, SeriesInfo info, const Eigen::VectorXd& values);
+KINELAB_TOOLKIT_EXPORT void append_series(SeriesSet& set, SeriesInfo info, const Eigen::VectorXd& values);
 
 /// The `<name>_flag` column for `status` (flag_value of each frame).
-KINELAB_SDK_EXPORT Eigen::VectorXd flag_column(const std::vector<SampleStatus>& status);
+KINELAB_TOOLKIT_EXPORT Eigen::VectorXd flag_column(const std::vector<SampleStatus>& status);
 
 /// Description used for every `<name>_flag` series.
 inline constexpr const char* kFlagDescription =

@@ -25,27 +25,27 @@
 #include <Eigen/Core>
 
 #include "kinelab/math/euler.hpp"
-#include "kinelab/sdk_export.hpp"
+#include "kinelab/toolkit_export.hpp"
 
 namespace kinelab::math {
 
 /// The matrix [π] mapping Euler-angle rates to the body-frame angular velocity, for any
 /// intrinsic sequence (eq. 19 for XYX; see the file comment).
-KINELAB_SDK_EXPORT Eigen::Matrix3d euler_rate_matrix(EulerSequence sequence, const Eigen::Vector3d& angles_rad);
+KINELAB_TOOLKIT_EXPORT Eigen::Matrix3d euler_rate_matrix(EulerSequence sequence, const Eigen::Vector3d& angles_rad);
 
 /// Body-frame angular velocity from angles and their rates (eq. 18), rad/s.
-KINELAB_SDK_EXPORT Eigen::Vector3d angular_velocity_from_euler_rates(EulerSequence sequence,
+KINELAB_TOOLKIT_EXPORT Eigen::Vector3d angular_velocity_from_euler_rates(EulerSequence sequence,
                                                                      const Eigen::Vector3d& angles_rad,
                                                                      const Eigen::Vector3d& rates_rad_s);
 
 /// Body-frame angular velocity vee(Rᵀ Ṙ) from a rotation and its time derivative, rad/s.
-KINELAB_SDK_EXPORT Eigen::Vector3d angular_velocity_from_rotation_rate(const Eigen::Matrix3d& r,
+KINELAB_TOOLKIT_EXPORT Eigen::Vector3d angular_velocity_from_rotation_rate(const Eigen::Matrix3d& r,
                                                                        const Eigen::Matrix3d& r_dot);
 
 /// Body-frame angular velocity of a sampled rotation series (one matrix per frame, `step_s`
 /// apart), rad/s: Ṙ by central differences of every entry, then vee(Rᵀ Ṙ). Frames whose
 /// matrix has a NaN split the series; they, and runs of a single frame, give NaN.
-KINELAB_SDK_EXPORT std::vector<Eigen::Vector3d> angular_velocity_series(const std::vector<Eigen::Matrix3d>& r,
+KINELAB_TOOLKIT_EXPORT std::vector<Eigen::Vector3d> angular_velocity_series(const std::vector<Eigen::Matrix3d>& r,
                                                                         double step_s);
 
 }  // namespace kinelab::math

@@ -38,7 +38,7 @@
 #include <Eigen/Core>
 
 #include "kinelab/math/central_difference.hpp"
-#include "kinelab/sdk_export.hpp"
+#include "kinelab/toolkit_export.hpp"
 
 namespace kinelab::math {
 
@@ -53,7 +53,7 @@ struct Biquad {
 };
 
 /// A designed low-pass Butterworth filter, ready for zero-lag application.
-struct KINELAB_SDK_EXPORT ButterworthDesign {
+struct KINELAB_TOOLKIT_EXPORT ButterworthDesign {
   int total_order = 0;           ///< order of the zero-lag filter, 2 · pass_order
   int pass_order = 0;            ///< order m of one pass
   double sample_rate_hz = 0.0;   ///< fs
@@ -75,7 +75,7 @@ struct KINELAB_SDK_EXPORT ButterworthDesign {
 /// Designs the zero-lag low-pass of total order `total_order` (even, >= 2) that is −3 dB at
 /// `cutoff_hz` when run forwards and backwards at `sample_rate_hz`. Throws kinelab::Error
 /// when the order is odd or < 2, or when the cutoff is not in (0, sample_rate_hz / 2).
-KINELAB_SDK_EXPORT ButterworthDesign design_zero_lag_butterworth(int total_order, double cutoff_hz,
+KINELAB_TOOLKIT_EXPORT ButterworthDesign design_zero_lag_butterworth(int total_order, double cutoff_hz,
                                                                  double sample_rate_hz);
 
 /// What zero-lag filtering of one signal found.
@@ -88,7 +88,7 @@ struct FiltfiltStats {
 /// Zero-lag (forward–backward) filtering of `x` with `design`, run by run (see the file
 /// comment for padding, initial state and gaps). Same length as `x`. `stats`, when given,
 /// receives the counts.
-KINELAB_SDK_EXPORT Eigen::VectorXd filtfilt(const ButterworthDesign& design, const ConstSampleView& x,
+KINELAB_TOOLKIT_EXPORT Eigen::VectorXd filtfilt(const ButterworthDesign& design, const ConstSampleView& x,
                                             FiltfiltStats* stats = nullptr);
 
 }  // namespace kinelab::math

@@ -25,7 +25,7 @@
 
 #include <Eigen/Core>
 
-#include "kinelab/sdk_export.hpp"
+#include "kinelab/toolkit_export.hpp"
 
 namespace kinelab::math {
 
@@ -36,11 +36,11 @@ using ConstSampleView = Eigen::Ref<const Eigen::VectorXd, 0, Eigen::InnerStride<
 /// First derivative of `x` sampled every `step_s` seconds (see the file comment for the
 /// formulas). Same length as `x`; NaN where `x` is NaN or the run is a single sample.
 /// Throws kinelab::Error when `step_s` is not a positive finite number.
-KINELAB_SDK_EXPORT Eigen::VectorXd central_difference(const ConstSampleView& x, double step_s);
+KINELAB_TOOLKIT_EXPORT Eigen::VectorXd central_difference(const ConstSampleView& x, double step_s);
 
 /// Second derivative of `x` sampled every `step_s` seconds (see the file comment). Same
 /// length as `x`; NaN where `x` is NaN or the run has fewer than 3 samples.
 /// Throws kinelab::Error when `step_s` is not a positive finite number.
-KINELAB_SDK_EXPORT Eigen::VectorXd central_second_difference(const ConstSampleView& x, double step_s);
+KINELAB_TOOLKIT_EXPORT Eigen::VectorXd central_second_difference(const ConstSampleView& x, double step_s);
 
 }  // namespace kinelab::math

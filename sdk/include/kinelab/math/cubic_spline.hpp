@@ -26,25 +26,37 @@
 /// before the first or after the last valid sample of a bridged segment.
 
 #include <cstddef>
+#include <memory>
 #include <span>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "kinelab/math/sample_runs.hpp"
-#include "kinelab/sdk_export.hpp"
+#include "kinelab/toolkit_export.hpp"
 
 namespace kinelab::math {
 
 /// A natural cubic spline. Fit once, evaluate anywhere; refitting reuses the storage, so
 /// a spline object reused over many runs allocates only while it grows.
-class KINELAB_SDK_EXPORT NaturalCubicSpline {
+class KINELAB_TOOLKIT_EXPORT NaturalCubicSpline {
  public:
-  NaturalCubicSpline() = default;
+  /// A spline with no knots (fit it before evaluating).
+  NaturalCubicSpline();
   /// Fits through knots `t` (strictly increasing, finite) and values `y` (finite), at
   /// least 2 of each. Throws kinelab::Error when the sizes differ, there are fewer than 2
   /// knots, or `t` does not increase.
-  NaturalCubicSpline(std::span<const double> t, std::span<const double> y) { fit(t, y); }
+  NaturalCubicSpline(std::span<const double> t, std::span<const double> y);
+  /// A copy of `other` (knots, values and factorisation).
+  NaturalCubicSpline(const NaturalCubicSpline& other);
+  /// Takes over `other`'s storage; `other` may then only be assigned to or destroyed.
+  NaturalCubicSpline(NaturalCubicSpline&& other) noexcept;
+  /// Copies `other`.
+  NaturalCubicSpline& operator=(const NaturalCubicSpline& other);
+  /// Takes over `other`'s storage.
+  NaturalCubicSpline& operator=(NaturalCubicSpline&& other) noexcept;
+  ~NaturalCubicSpline();
+
   /// Refits (same rules as the constructor).
   void fit(std::span<const double> t, std::span<const double> y);
   /// Fits values `y` on the knots of `other` (which must have been fitted, `y` of its
@@ -62,26 +74,17 @@ class KINELAB_SDK_EXPORT NaturalCubicSpline {
   void evaluate_sorted(std::span<const double> x, std::span<double> out) const;
 
   /// Number of knots (0 before the first fit).
-  std::size_t knots() const { return t_.size(); }
+  std::size_t knots() const;
   /// First knot.
-  double front() const { return t_.front(); }
+  double front() const;
   /// Last knot.
-  double back() const { return t_.back(); }
+  double back() const;
   /// Second derivatives M_i at the knots (M_0 = M_{n−1} = 0).
-  const std::vector<double>& second_derivatives() const { return m_; }
+  const std::vector<double>& second_derivatives() const;
 
  private:
-  /// Factorises the tridiagonal system of the knots t_ (Thomas algorithm).
-  void factorise();
-  /// Second derivatives and power-form coefficients for the values y_ (after factorise).
-  void solve();
-  /// Interval i with t_i <= x < t_{i+1}, clamped to [0, n−2].
-  std::size_t interval(double x) const;
-
-  std::vector<double> t_, y_, m_;
-  std::vector<double> inv_h_;    // 1 / h_i per interval
-  std::vector<double> sup_;      // Thomas algorithm's modified super-diagonal c'_i
-  std::vector<double> inv_den_;  // Thomas algorithm's 1 / (modified diagonal) per row
+  struct Impl;                  // knots, values, second derivatives, factorised system
+  std::unique_ptr<Impl> impl_;  // pimpl: the layout can change without breaking plugins
 };
 
 /// Maximal runs of consecutive samples i in [0, n) for which `valid(i)` is true, in order.
@@ -102,6 +105,6 @@ std::vector<SampleRun> valid_runs(Eigen::Index n, ValidFn&& valid) {
 /// segment [begin, begin + length) (which then contains those short gaps). Runs separated
 /// by a longer gap stay in different segments. `runs` must be in order and disjoint.
 /// `max_gap` <= 0 returns the runs unchanged.
-KINELAB_SDK_EXPORT std::vector<SampleRun> bridge_gaps(const std::vector<SampleRun>& runs, Eigen::Index max_gap);
+KINELAB_TOOLKIT_EXPORT std::vector<SampleRun> bridge_gaps(const std::vector<SampleRun>& runs, Eigen::Index max_gap);
 
 }  // namespace kinelab::math

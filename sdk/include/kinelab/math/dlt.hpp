@@ -58,21 +58,20 @@
 /// residual is above it and at least 3 cameras (and more than `min_cameras`) remain, the
 /// camera whose removal leaves the smallest residual is dropped and the point re-solved; a
 /// point still above the limit is missing. triangulate_tracks runs this on SIMD lanes (4 or
-/// 8 points at a time, see triangulation_kernel()) with exactly the operations of
+/// 8 points at a time, the widest the CPU has) with exactly the operations of
 /// triangulate_point, so a point gets the same bits from either, on any thread split.
 
 #include <cstdint>
 #include <limits>
 #include <span>
 #include <string>
-#include <string_view>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "kinelab/data/calibration.hpp"
 #include "kinelab/data/points3d.hpp"
-#include "kinelab/sdk_export.hpp"
+#include "kinelab/toolkit_export.hpp"
 
 namespace kinelab::dlt {
 
@@ -112,23 +111,23 @@ struct DltFit {
 /// options.camera, and the points when names are given) for: a non-finite coordinate, fewer
 /// than 6 points (8 for 16 parameters), coplanar control points, an ill-conditioned system
 /// (the condition number is in the message), or an origin in the camera's focal plane.
-KINELAB_SDK_EXPORT DltFit calibrate_dlt(const Eigen::Matrix3Xd& object, const Eigen::Matrix2Xd& image_px,
+KINELAB_TOOLKIT_EXPORT DltFit calibrate_dlt(const Eigen::Matrix3Xd& object, const Eigen::Matrix2Xd& image_px,
                                         const DltOptions& options = {});
 
 // ---------------------------------------------------------------- projection
 
 /// The 3x4 projection matrix [L1 L2 L3 L4; L5 L6 L7 L8; L9 L10 L11 1].
-KINELAB_SDK_EXPORT Eigen::Matrix<double, 3, 4> projection_matrix(const Coefficients& dlt);
+KINELAB_TOOLKIT_EXPORT Eigen::Matrix<double, 3, 4> projection_matrix(const Coefficients& dlt);
 /// L1..L11 of a 3x4 projection matrix (divided by P(2,3); throws DataError when it is 0).
-KINELAB_SDK_EXPORT Coefficients coefficients_from_projection(const Eigen::Matrix<double, 3, 4>& p);
+KINELAB_TOOLKIT_EXPORT Coefficients coefficients_from_projection(const Eigen::Matrix<double, 3, 4>& p);
 
 /// The coefficients for the same camera when every object coordinate is multiplied by
 /// `scale` (e.g. 100 for metres → centimetres): L1-3, L5-7, L9-11 divide by it.
-KINELAB_SDK_EXPORT Coefficients rescale_object_units(const Coefficients& dlt, double scale);
+KINELAB_TOOLKIT_EXPORT Coefficients rescale_object_units(const Coefficients& dlt, double scale);
 /// The coefficients for the same camera in image coordinates u' = au·u + bu, v' = av·v + bv
 /// (a change of pixel origin or direction, e.g. av = −1, bv = H for a bottom-left origin).
 /// Exact: an affine change of each image axis keeps the DLT form. 11 coefficients only.
-KINELAB_SDK_EXPORT Coefficients convert_image_axes(const Coefficients& dlt, double au, double bu, double av, double bv);
+KINELAB_TOOLKIT_EXPORT Coefficients convert_image_axes(const Coefficients& dlt, double au, double bu, double av, double bv);
 
 /// The lens model's normalisation and terms, precomputed from one camera (see the file
 /// comment). An 11-parameter camera has all terms zero.
@@ -147,24 +146,24 @@ struct LensModel {
 
 /// Principal point and principal distances of L1..L11 with `lens` as the terms. Throws
 /// DataError when L9 = L10 = L11 = 0 (not a perspective camera).
-KINELAB_SDK_EXPORT LensModel make_lens_model(const Coefficients& dlt, const LensTerms& lens);
+KINELAB_TOOLKIT_EXPORT LensModel make_lens_model(const Coefficients& dlt, const LensTerms& lens);
 /// The lens model of a calibrated camera (lens terms used only when parameters == 16).
-KINELAB_SDK_EXPORT LensModel make_lens_model(const CameraCalibration& camera);
+KINELAB_TOOLKIT_EXPORT LensModel make_lens_model(const CameraCalibration& camera);
 
 /// Ideal (pinhole) pixel of object point `xyz` (no lens terms). NaN when it projects to
 /// infinity (a point in the focal plane).
-KINELAB_SDK_EXPORT Eigen::Vector2d project_ideal(const Coefficients& dlt, const Eigen::Vector3d& xyz);
+KINELAB_TOOLKIT_EXPORT Eigen::Vector2d project_ideal(const Coefficients& dlt, const Eigen::Vector3d& xyz);
 /// Ideal pixel → observed pixel (applies the lens terms).
-KINELAB_SDK_EXPORT Eigen::Vector2d distort(const LensModel& lens, const Eigen::Vector2d& ideal_px);
+KINELAB_TOOLKIT_EXPORT Eigen::Vector2d distort(const LensModel& lens, const Eigen::Vector2d& ideal_px);
 /// Observed pixel → ideal pixel: inverts distort() by Newton's method to 1e-12 px (at most
 /// 20 iterations). NaN when it does not converge: the point lies outside the range where the
 /// lens polynomial is invertible (far beyond the calibrated field). An inactive model returns
 /// the point unchanged.
-KINELAB_SDK_EXPORT Eigen::Vector2d undistort(const LensModel& lens, const Eigen::Vector2d& observed_px);
+KINELAB_TOOLKIT_EXPORT Eigen::Vector2d undistort(const LensModel& lens, const Eigen::Vector2d& observed_px);
 /// Observed pixel of object point `xyz` (with lens terms for a 16-parameter camera).
-KINELAB_SDK_EXPORT Eigen::Vector2d project(const CameraCalibration& camera, const Eigen::Vector3d& xyz);
+KINELAB_TOOLKIT_EXPORT Eigen::Vector2d project(const CameraCalibration& camera, const Eigen::Vector3d& xyz);
 /// Distance between `observed_px` and the projection of `xyz`, px.
-KINELAB_SDK_EXPORT double reprojection_residual_px(const CameraCalibration& camera, const Eigen::Vector3d& xyz,
+KINELAB_TOOLKIT_EXPORT double reprojection_residual_px(const CameraCalibration& camera, const Eigen::Vector3d& xyz,
                                                    const Eigen::Vector2d& observed_px);
 
 // ---------------------------------------------------------------- triangulation
@@ -179,7 +178,7 @@ struct TriangulationCamera {
 };
 
 /// Prepares `camera` for triangulate_point / triangulate_tracks.
-KINELAB_SDK_EXPORT TriangulationCamera make_triangulation_camera(const CameraCalibration& camera);
+KINELAB_TOOLKIT_EXPORT TriangulationCamera make_triangulation_camera(const CameraCalibration& camera);
 
 /// Which cameras to use and when to give up.
 struct TriangulationOptions {
@@ -200,7 +199,7 @@ struct TriangulationResult {
 /// Triangulates one point. `uv_px` holds 2 values per camera (u, v; NaN = not seen),
 /// `weights` one per camera or is empty (all 1). Throws DataError for more than
 /// kMaxTriangulationCameras cameras or mismatched spans.
-KINELAB_SDK_EXPORT TriangulationResult triangulate_point(std::span<const TriangulationCamera> cameras,
+KINELAB_TOOLKIT_EXPORT TriangulationResult triangulate_point(std::span<const TriangulationCamera> cameras,
                                                          std::span<const double> uv_px, std::span<const double> weights,
                                                          const TriangulationOptions& options = {});
 
@@ -213,22 +212,23 @@ struct TrackView {
   std::vector<Eigen::Index> u_column;  ///< per output landmark
 };
 
-/// Triangulates every landmark of every frame. `out` must be sized already
-/// (out.resize_for_overwrite(frames) or resize_missing(frames) with out.landmarks set, u_column.size() == landmarks for every
-/// view); its xyz_m, residual_px and cameras_used are overwritten. `weights` is empty or one
-/// per camera. Frames are split across `threads` std::threads (at least 1); no allocation per
-/// point.
-KINELAB_SDK_EXPORT void triangulate_tracks(std::span<const TriangulationCamera> cameras,
+/// Triangulates every landmark of every frame into `out`, which must be sized already
+/// (out.landmarks set, then out.resize_missing(frames)); u_column.size() == landmarks for
+/// every view. Its xyz_m, residual_px and cameras_used are overwritten, every cell of them.
+/// `weights` is empty or one per camera. Frames are split across `threads` std::threads (at
+/// least 1); no allocation per point. The same bits for a point as triangulate_point, on any
+/// thread split and whichever SIMD instruction set the CPU has.
+KINELAB_TOOLKIT_EXPORT void triangulate_tracks(std::span<const TriangulationCamera> cameras,
                                            std::span<const TrackView> tracks, std::span<const double> weights,
                                            const TriangulationOptions& options, unsigned threads, Points3D& out);
 
-/// The instruction set of the SIMD kernel that triangulate_tracks uses for its common case
-/// (11-parameter cameras that all hold the output's landmarks in order): "avx512" (8 points
-/// at a time), "avx2" or "baseline" (SSE2; 4 points). The widest the CPU supports, or a
-/// narrower one named by the environment variable KINELAB_TRIANGULATION_KERNEL (auto,
-/// avx512, avx2, baseline), for comparing them. Every kernel gives the same bits for a point
-/// as triangulate_point. Throws DataError when that variable names no kernel (as does
-/// triangulate_tracks).
-KINELAB_SDK_EXPORT std::string_view triangulation_kernel();
+/// The same triangulation into a new Points3D of `frames` rows and `landmarks` (in the order
+/// of every view's u_column): sized without a fill that the triangulation would only
+/// overwrite, the fastest way to get a reconstruction. Its fps, t0_s and first_frame are the
+/// caller's to set. Throws DataError as the overload above does.
+KINELAB_TOOLKIT_EXPORT Points3D triangulate_tracks(std::span<const TriangulationCamera> cameras,
+                                               std::span<const TrackView> tracks, std::span<const double> weights,
+                                               const TriangulationOptions& options, unsigned threads,
+                                               std::vector<std::string> landmarks, Eigen::Index frames);
 
 }  // namespace kinelab::dlt

@@ -39,7 +39,7 @@
 #include <Eigen/Core>
 
 #include "kinelab/math/rotation.hpp"
-#include "kinelab/sdk_export.hpp"
+#include "kinelab/toolkit_export.hpp"
 
 namespace kinelab::math {
 
@@ -50,21 +50,21 @@ enum class EulerSequence {
 };
 
 /// All 12 sequences, in the order of the enum.
-KINELAB_SDK_EXPORT const std::array<EulerSequence, 12>& all_euler_sequences();
+KINELAB_TOOLKIT_EXPORT const std::array<EulerSequence, 12>& all_euler_sequences();
 /// "XYX", "XYZ", ...
-KINELAB_SDK_EXPORT std::string_view to_string(EulerSequence sequence);
+KINELAB_TOOLKIT_EXPORT std::string_view to_string(EulerSequence sequence);
 /// Sequence from "XYX", "xyz", ... (case-insensitive), or nothing.
-KINELAB_SDK_EXPORT std::optional<EulerSequence> parse_euler_sequence(std::string_view text);
+KINELAB_TOOLKIT_EXPORT std::optional<EulerSequence> parse_euler_sequence(std::string_view text);
 /// The three axes in turning order; throws kinelab::Error for invalid.
-KINELAB_SDK_EXPORT std::array<Axis, 3> sequence_axes(EulerSequence sequence);
+KINELAB_TOOLKIT_EXPORT std::array<Axis, 3> sequence_axes(EulerSequence sequence);
 /// True for proper Euler sequences (first axis = third axis), false for Cardan sequences.
-KINELAB_SDK_EXPORT bool is_proper_euler(EulerSequence sequence);
+KINELAB_TOOLKIT_EXPORT bool is_proper_euler(EulerSequence sequence);
 
 /// Default gimbal-lock threshold, rad (see the file comment).
 inline constexpr double kDefaultGimbalThresholdRad = 1e-9;
 
 /// R = R_I(α) R_J(β) R_K(γ) for `angles_rad` = (α, β, γ).
-KINELAB_SDK_EXPORT Eigen::Matrix3d euler_to_matrix(EulerSequence sequence, const Eigen::Vector3d& angles_rad);
+KINELAB_TOOLKIT_EXPORT Eigen::Matrix3d euler_to_matrix(EulerSequence sequence, const Eigen::Vector3d& angles_rad);
 
 /// The angles of a rotation matrix.
 struct EulerAngles {
@@ -76,18 +76,18 @@ struct EulerAngles {
 /// The canonical angles of rotation matrix `r` (eqs 15–17 for XYX; atan2 for all).
 /// `r` should be a rotation (orthonormal, det +1); it is not re-orthonormalised.
 /// Throws kinelab::Error for an invalid sequence.
-KINELAB_SDK_EXPORT EulerAngles matrix_to_euler(EulerSequence sequence, const Eigen::Matrix3d& r,
+KINELAB_TOOLKIT_EXPORT EulerAngles matrix_to_euler(EulerSequence sequence, const Eigen::Matrix3d& r,
                                                double gimbal_threshold_rad = kDefaultGimbalThresholdRad);
 
 /// The other solution of the same rotation: (α + π, −β, γ + π) for proper sequences,
 /// (α + π, π − β, γ + π) for Cardan sequences (not wrapped).
-KINELAB_SDK_EXPORT Eigen::Vector3d equivalent_euler(EulerSequence sequence, const Eigen::Vector3d& angles_rad);
+KINELAB_TOOLKIT_EXPORT Eigen::Vector3d equivalent_euler(EulerSequence sequence, const Eigen::Vector3d& angles_rad);
 
 /// The same rotation's angles brought into the canonical range (angle arithmetic only,
 /// so angles of a locked rotation are kept as they are, only wrapped).
-KINELAB_SDK_EXPORT Eigen::Vector3d canonical_euler(EulerSequence sequence, const Eigen::Vector3d& angles_rad);
+KINELAB_TOOLKIT_EXPORT Eigen::Vector3d canonical_euler(EulerSequence sequence, const Eigen::Vector3d& angles_rad);
 
 /// `angle_rad` wrapped to (−π, π].
-KINELAB_SDK_EXPORT double wrap_to_pi(double angle_rad);
+KINELAB_TOOLKIT_EXPORT double wrap_to_pi(double angle_rad);
 
 }  // namespace kinelab::math

@@ -22,13 +22,13 @@
 
 #include <Eigen/Core>
 
-#include "kinelab/sdk_export.hpp"
+#include "kinelab/toolkit_export.hpp"
 
 namespace kinelab::math {
 
 /// (α, β, γ) of the Grood & Suntay joint coordinate system, or nothing when e1 ∥ e3
 /// within `singular_threshold_rad` (at least 1e-12 rad).
-KINELAB_SDK_EXPORT std::optional<Eigen::Vector3d> grood_suntay_angles(const Eigen::Matrix3d& proximal_axes,
+KINELAB_TOOLKIT_EXPORT std::optional<Eigen::Vector3d> grood_suntay_angles(const Eigen::Matrix3d& proximal_axes,
                                                                       const Eigen::Matrix3d& distal_axes,
                                                                       double singular_threshold_rad);
 

@@ -12,7 +12,7 @@
 
 #include "kinelab/data/body_model.hpp"
 #include "kinelab/data/points3d.hpp"
-#include "kinelab/sdk_export.hpp"
+#include "kinelab/toolkit_export.hpp"
 #include "kinelab/value.hpp"
 
 namespace kinelab::math {
@@ -29,20 +29,20 @@ struct LandmarkPair {
 /// names. Throws kinelab::ParamError(param, ...) when it is neither, when a segment name is
 /// given without a body model (`model` null) or is not in it, or when a landmark is not in
 /// the model (landmarks are only checked against a model when there is one).
-KINELAB_SDK_EXPORT LandmarkPair parse_landmark_pair(const Value& value, const std::string& param, const BodyModel* model);
+KINELAB_TOOLKIT_EXPORT LandmarkPair parse_landmark_pair(const Value& value, const std::string& param, const BodyModel* model);
 
 /// Throws kinelab::ParamError(param, ...) when `model` is not null and lacks `landmark`.
-KINELAB_SDK_EXPORT void check_model_landmark(const std::string& landmark, const std::string& param,
+KINELAB_TOOLKIT_EXPORT void check_model_landmark(const std::string& landmark, const std::string& param,
                                              const BodyModel* model);
 
 /// Column indices of `names` in `points`, in the same order. Throws kinelab::DataError
 /// naming every landmark the points lack, and when a landmark has no position in any frame.
-KINELAB_SDK_EXPORT std::vector<Eigen::Index> landmark_columns(const Points3D& points,
+KINELAB_TOOLKIT_EXPORT std::vector<Eigen::Index> landmark_columns(const Points3D& points,
                                                               const std::vector<std::string>& names);
 
 /// The vector from landmark column `from` to column `to` in frame `f`, metres; NaN when
 /// either landmark is missing in that frame.
-KINELAB_SDK_EXPORT Eigen::Vector3d pair_vector(const Points3D& points, Eigen::Index from, Eigen::Index to,
+KINELAB_TOOLKIT_EXPORT Eigen::Vector3d pair_vector(const Points3D& points, Eigen::Index from, Eigen::Index to,
                                                Eigen::Index f);
 
 }  // namespace kinelab::math

@@ -27,7 +27,7 @@
 
 #include <Eigen/Core>
 
-#include "kinelab/sdk_export.hpp"
+#include "kinelab/toolkit_export.hpp"
 
 namespace kinelab::math {
 
@@ -55,7 +55,7 @@ struct ResidualAnalysis {
 /// are missing and split the channel into runs filtered separately). Throws kinelab::Error
 /// for invalid options (order, steps < 10, tail fractions not 0 < from < to < 1, fewer than
 /// 3 grid cutoffs in the tail) or a non-positive sample rate.
-KINELAB_SDK_EXPORT ResidualAnalysis residual_analysis(const std::vector<Eigen::VectorXd>& channels,
+KINELAB_TOOLKIT_EXPORT ResidualAnalysis residual_analysis(const std::vector<Eigen::VectorXd>& channels,
                                                       double sample_rate_hz,
                                                       const ResidualAnalysisOptions& options = {});
 

@@ -16,7 +16,7 @@
 
 #include <Eigen/Core>
 
-#include "kinelab/sdk_export.hpp"
+#include "kinelab/toolkit_export.hpp"
 
 namespace kinelab::math {
 
@@ -24,31 +24,31 @@ namespace kinelab::math {
 enum class Axis { invalid = 0, x, y, z };
 
 /// 0, 1, 2 for x, y, z; throws kinelab::Error for Axis::invalid.
-KINELAB_SDK_EXPORT int axis_index(Axis axis);
+KINELAB_TOOLKIT_EXPORT int axis_index(Axis axis);
 /// The unit vector of `axis` (e_x, e_y or e_z); throws kinelab::Error for Axis::invalid.
-KINELAB_SDK_EXPORT Eigen::Vector3d unit_vector(Axis axis);
+KINELAB_TOOLKIT_EXPORT Eigen::Vector3d unit_vector(Axis axis);
 /// "X", "Y", "Z" (upper case, as the lab axes are written in configs).
-KINELAB_SDK_EXPORT std::string_view to_string(Axis axis);
+KINELAB_TOOLKIT_EXPORT std::string_view to_string(Axis axis);
 /// Axis from "X"/"x", "Y"/"y", "Z"/"z", or nothing.
-KINELAB_SDK_EXPORT std::optional<Axis> parse_axis(std::string_view text);
+KINELAB_TOOLKIT_EXPORT std::optional<Axis> parse_axis(std::string_view text);
 
 /// Active elementary rotation by `angle_rad` about `axis`, e.g. about x:
 /// [[1, 0, 0], [0, c, −s], [0, s, c]]. The transpose of the paper's eqs 5–7.
-KINELAB_SDK_EXPORT Eigen::Matrix3d rotation_about(Axis axis, double angle_rad);
+KINELAB_TOOLKIT_EXPORT Eigen::Matrix3d rotation_about(Axis axis, double angle_rad);
 
 /// Active rotation by `angle_rad` counter-clockwise about the unit vector `unit_axis`
 /// (paper eq. 12, with V θ = 1 − cos θ, eq. 13): R = cos θ I + sin θ [p]× + (1 − cos θ) p pᵀ.
 /// `unit_axis` must have norm 1 (not checked beyond a debug assertion).
-KINELAB_SDK_EXPORT Eigen::Matrix3d rotation_about_vector(const Eigen::Vector3d& unit_axis, double angle_rad);
+KINELAB_TOOLKIT_EXPORT Eigen::Matrix3d rotation_about_vector(const Eigen::Vector3d& unit_axis, double angle_rad);
 
 /// The skew-symmetric matrix [v]× with [v]× u = v × u.
-KINELAB_SDK_EXPORT Eigen::Matrix3d hat(const Eigen::Vector3d& v);
+KINELAB_TOOLKIT_EXPORT Eigen::Matrix3d hat(const Eigen::Vector3d& v);
 
 /// The vector of the skew-symmetric part of `m`: vee((m − mᵀ) / 2), so vee(hat(v)) = v.
-KINELAB_SDK_EXPORT Eigen::Vector3d vee(const Eigen::Matrix3d& m);
+KINELAB_TOOLKIT_EXPORT Eigen::Vector3d vee(const Eigen::Matrix3d& m);
 
 /// True when `r` is a rotation matrix within `tolerance`: ‖rᵀr − I‖_max ≤ tolerance and
 /// det r > 0.
-KINELAB_SDK_EXPORT bool is_rotation(const Eigen::Matrix3d& r, double tolerance = 1e-9);
+KINELAB_TOOLKIT_EXPORT bool is_rotation(const Eigen::Matrix3d& r, double tolerance = 1e-9);
 
 }  // namespace kinelab::math

@@ -8,7 +8,7 @@
 #include <Eigen/Core>
 
 #include "kinelab/math/central_difference.hpp"
-#include "kinelab/sdk_export.hpp"
+#include "kinelab/toolkit_export.hpp"
 
 namespace kinelab::math {
 
@@ -20,6 +20,6 @@ struct SampleRun {
 
 /// The maximal runs of finite samples of `x`, in order. Samples that are NaN or ±inf
 /// belong to no run.
-KINELAB_SDK_EXPORT std::vector<SampleRun> finite_runs(const ConstSampleView& x);
+KINELAB_TOOLKIT_EXPORT std::vector<SampleRun> finite_runs(const ConstSampleView& x);
 
 }  // namespace kinelab::math

@@ -21,7 +21,7 @@
 
 #include <Eigen/Core>
 
-#include "kinelab/sdk_export.hpp"
+#include "kinelab/toolkit_export.hpp"
 
 namespace kinelab::math {
 
@@ -54,7 +54,7 @@ struct SegmentFrameResult {
 /// The paper's segment frame (eqs 9–11, see the file comment). Positions in metres;
 /// `mass_centre_ratio` is the mass centre's distance from the proximal end as a fraction of
 /// the segment length.
-KINELAB_SDK_EXPORT SegmentFrameResult paper_segment_frame(const Eigen::Vector3d& proximal_m,
+KINELAB_TOOLKIT_EXPORT SegmentFrameResult paper_segment_frame(const Eigen::Vector3d& proximal_m,
                                                           const Eigen::Vector3d& distal_m,
                                                           const Eigen::Vector3d& adjacent_proximal_m,
                                                           const Eigen::Vector3d& adjacent_distal_m,
@@ -65,7 +65,7 @@ KINELAB_SDK_EXPORT SegmentFrameResult paper_segment_frame(const Eigen::Vector3d&
 /// to it, x = y × z (right-handed), origin `origin_m`. Undefined when either vector has zero
 /// length or they are parallel within `parallel_threshold_rad` (see the file comment).
 /// Used for the joint-coordinate-system frames (ISB: y along the segment, z to the right).
-KINELAB_SDK_EXPORT SegmentFrameResult frame_from_y_and_z_reference(const Eigen::Vector3d& long_axis,
+KINELAB_TOOLKIT_EXPORT SegmentFrameResult frame_from_y_and_z_reference(const Eigen::Vector3d& long_axis,
                                                                    const Eigen::Vector3d& z_reference,
                                                                    const Eigen::Vector3d& origin_m,
                                                                    double parallel_threshold_rad);

@@ -27,7 +27,7 @@
 #include <Eigen/Core>
 
 #include "kinelab/math/rotation.hpp"
-#include "kinelab/sdk_export.hpp"
+#include "kinelab/toolkit_export.hpp"
 
 namespace kinelab::math {
 
@@ -36,11 +36,11 @@ namespace kinelab::math {
 inline constexpr double kMinVectorNorm = 1e-12;
 
 /// The angle between a and b, 0..π (eqs 28–30), or nothing when a or b is zero.
-KINELAB_SDK_EXPORT std::optional<double> relative_angle_rad(const Eigen::Vector3d& a, const Eigen::Vector3d& b);
+KINELAB_TOOLKIT_EXPORT std::optional<double> relative_angle_rad(const Eigen::Vector3d& a, const Eigen::Vector3d& b);
 
 /// The angle of b against a seen along `view`, −π..π, counter-clockwise about `view`
 /// positive (eqs 21–27); nothing when a vector is zero or a or b is parallel to `view`.
-KINELAB_SDK_EXPORT std::optional<double> projected_angle_rad(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+KINELAB_TOOLKIT_EXPORT std::optional<double> projected_angle_rad(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                                                              const Eigen::Vector3d& view);
 
 /// A lab coordinate plane, named by the two axes it contains in the order that gives the
@@ -48,17 +48,17 @@ KINELAB_SDK_EXPORT std::optional<double> projected_angle_rad(const Eigen::Vector
 enum class Plane { invalid = 0, XY, YX, YZ, ZY, ZX, XZ };
 
 /// Plane from "XY", "yz", ... (case-insensitive), or nothing.
-KINELAB_SDK_EXPORT std::optional<Plane> parse_plane(std::string_view text);
+KINELAB_TOOLKIT_EXPORT std::optional<Plane> parse_plane(std::string_view text);
 /// "XY", "YZ", ...
-KINELAB_SDK_EXPORT std::string_view to_string(Plane plane);
+KINELAB_TOOLKIT_EXPORT std::string_view to_string(Plane plane);
 /// first axis × second axis: the view direction of plane_angle_rad.
-KINELAB_SDK_EXPORT Eigen::Vector3d plane_normal(Plane plane);
+KINELAB_TOOLKIT_EXPORT Eigen::Vector3d plane_normal(Plane plane);
 /// True when the lab axis `axis` lies in `plane`.
-KINELAB_SDK_EXPORT bool plane_contains(Plane plane, Axis axis);
+KINELAB_TOOLKIT_EXPORT bool plane_contains(Plane plane, Axis axis);
 
 /// The angle of `segment` projected on `plane` against `reference` (a vector in the plane,
 /// e.g. ±unit_vector(axis)), −π..π: projected_angle_rad(reference, segment, plane_normal(plane)).
-KINELAB_SDK_EXPORT std::optional<double> plane_angle_rad(const Eigen::Vector3d& segment, Plane plane,
+KINELAB_TOOLKIT_EXPORT std::optional<double> plane_angle_rad(const Eigen::Vector3d& segment, Plane plane,
                                                          const Eigen::Vector3d& reference);
 
 }  // namespace kinelab::math

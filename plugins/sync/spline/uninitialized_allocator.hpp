@@ -2,14 +2,15 @@
 /// \file
 /// An allocator whose containers leave new elements uninitialised when they are
 /// value-initialised: `resize(n)` of a large vector that is then filled does not first
-/// zero (and fault in) every page in one thread.
+/// zero (and fault in) every page in one thread. sync.spline's own (the SDK's public headers
+/// hold no allocator types).
 
 #include <memory>
 #include <new>
 #include <type_traits>
 #include <utility>
 
-namespace kinelab::io {
+namespace kinelab_sync {
 
 /// std::allocator, except that construct(p) with no arguments default-initialises (for
 /// double: leaves the value indeterminate) instead of value-initialising (zero).
@@ -36,4 +37,4 @@ class UninitializedAllocator : public std::allocator<T> {
   }
 };
 
-}  // namespace kinelab::io
+}  // namespace kinelab_sync
