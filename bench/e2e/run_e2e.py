@@ -105,7 +105,7 @@ def read_csv_with_empty_cells(path):
 
 def reference_dlt_ls(capture, params):
     """pipeline_numpy.py's read, calibration and sync, then reconstruct.dlt's own estimator (the
-    inhomogeneous DLT least squares of paper eq. 2, 3x3 normal equations per point), in numpy:
+    inhomogeneous DLT least squares of Abdel-Aziz & Karara 1971, 3x3 normal equations per point), in numpy:
     points (samples x landmarks x 3) and residual_px. Untimed; isolates kinelab's arithmetic
     from the estimator difference to cv2.triangulatePoints."""
     sys.path.insert(0, str(HERE))

@@ -1,6 +1,8 @@
 #include "kinelab/params.hpp"
 
 #include <cmath>
+#include <memory>
+#include <utility>
 #include <sstream>
 
 #include "kinelab/error.hpp"
@@ -70,9 +72,31 @@ std::string ParamSpec::range_text() const {
   return s.str();
 }
 
+struct Params::Impl {
+  std::map<std::string, Value> values;
+};
+
+Params::Params() = default;
+Params::Params(std::map<std::string, Value> values) : impl_(std::make_unique<Impl>(Impl{std::move(values)})) {}
+Params::Params(const Params& other) : impl_(other.impl_ ? std::make_unique<Impl>(*other.impl_) : nullptr) {}
+Params::Params(Params&& other) noexcept = default;
+Params& Params::operator=(const Params& other) {
+  if (this != &other) *this = Params(other);
+  return *this;
+}
+Params& Params::operator=(Params&& other) noexcept = default;
+Params::~Params() = default;
+
+const std::map<std::string, Value>& Params::all() const {
+  static const std::map<std::string, Value> none;
+  return impl_ ? impl_->values : none;
+}
+bool Params::has(const std::string& name) const { return all().count(name) != 0; }
+
 const Value& Params::value(const std::string& name) const {
-  auto it = values_.find(name);
-  if (it == values_.end()) throw ParamError(name, "parameter '" + name + "' is not set and has no default");
+  const auto& values = all();
+  auto it = values.find(name);
+  if (it == values.end()) throw ParamError(name, "parameter '" + name + "' is not set and has no default");
   return it->second;
 }
 

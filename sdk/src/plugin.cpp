@@ -25,22 +25,60 @@ std::string_view to_string(PluginKind kind) {
   return "invalid";
 }
 
+struct Inputs::Impl {
+  std::vector<std::pair<std::string, std::vector<Data>>> ports;
+};
+
+Inputs::Inputs() = default;
+Inputs::Inputs(const Inputs& other) : impl_(other.impl_ ? std::make_unique<Impl>(*other.impl_) : nullptr) {}
+Inputs::Inputs(Inputs&& other) noexcept = default;
+Inputs& Inputs::operator=(const Inputs& other) {
+  if (this != &other) *this = Inputs(other);
+  return *this;
+}
+Inputs& Inputs::operator=(Inputs&& other) noexcept = default;
+Inputs::~Inputs() = default;
+
 const std::vector<Data>& Inputs::port(std::string_view name) const {
   static const std::vector<Data> empty;
-  for (const auto& [n, v] : ports_)
-    if (n == name) return v;
+  if (impl_)
+    for (const auto& [n, v] : impl_->ports)
+      if (n == name) return v;
   return empty;
 }
 
 void Inputs::add(const std::string& port, Data value) {
-  for (auto& [n, v] : ports_)
+  if (!impl_) impl_ = std::make_unique<Impl>();
+  for (auto& [n, v] : impl_->ports)
     if (n == port) {
       v.push_back(std::move(value));
       return;
     }
-  ports_.emplace_back(port, std::vector<Data>{std::move(value)});
+  impl_->ports.emplace_back(port, std::vector<Data>{std::move(value)});
 }
 
-void Outputs::add_data(const std::string& port, Data value) { items_.emplace_back(port, std::move(value)); }
+struct Outputs::Impl {
+  std::vector<std::pair<std::string, Data>> items;
+};
+
+Outputs::Outputs() = default;
+Outputs::Outputs(const Outputs& other) : impl_(other.impl_ ? std::make_unique<Impl>(*other.impl_) : nullptr) {}
+Outputs::Outputs(Outputs&& other) noexcept = default;
+Outputs& Outputs::operator=(const Outputs& other) {
+  if (this != &other) *this = Outputs(other);
+  return *this;
+}
+Outputs& Outputs::operator=(Outputs&& other) noexcept = default;
+Outputs::~Outputs() = default;
+
+void Outputs::add_data(const std::string& port, Data value) {
+  if (!impl_) impl_ = std::make_unique<Impl>();
+  impl_->items.emplace_back(port, std::move(value));
+}
+
+const std::vector<std::pair<std::string, Data>>& Outputs::items() const {
+  static const std::vector<std::pair<std::string, Data>> none;
+  return impl_ ? impl_->items : none;
+}
 
 }  // namespace kinelab

@@ -1,6 +1,9 @@
 #include "kinelab/value.hpp"
 
 #include <charconv>
+#include <memory>
+#include <utility>
+#include <variant>
 #include <cmath>
 #include <string_view>
 #include <sstream>
@@ -59,33 +62,62 @@ void write_text(std::ostringstream& out, const Value& v) {
 
 }  // namespace
 
+struct Value::Impl {
+  std::variant<std::monostate, bool, std::int64_t, double, std::string, List, Map> v;
+};
+
+Value::Value() = default;
+Value::Value(bool b) : impl_(new Impl{b}) {}
+Value::Value(std::int64_t i) : impl_(new Impl{i}) {}
+Value::Value(int i) : impl_(new Impl{static_cast<std::int64_t>(i)}) {}
+Value::Value(double d) : impl_(new Impl{d}) {}
+Value::Value(std::string s) : impl_(new Impl{std::move(s)}) {}
+Value::Value(const char* s) : impl_(new Impl{std::string(s)}) {}
+Value::Value(List l) : impl_(new Impl{std::move(l)}) {}
+Value::Value(Map m) : impl_(new Impl{std::move(m)}) {}
+Value::Value(const Value& other)
+    : line(other.line),
+      column(other.column),
+      key_line(other.key_line),
+      key_column(other.key_column),
+      impl_(other.impl_ ? std::make_unique<Impl>(*other.impl_) : nullptr) {}
+Value::Value(Value&& other) noexcept = default;
+Value& Value::operator=(const Value& other) {
+  if (this != &other) *this = Value(other);
+  return *this;
+}
+Value& Value::operator=(Value&& other) noexcept = default;
+Value::~Value() = default;
+
+Value::Type Value::type() const { return impl_ ? static_cast<Type>(impl_->v.index()) : Type::null; }
+
 bool Value::as_bool() const {
-  if (auto p = std::get_if<bool>(&v_)) return *p;
+  if (auto p = std::get_if<bool>(impl_ ? &impl_->v : nullptr)) return *p;
   wrong_type(*this, "a boolean");
 }
 std::int64_t Value::as_integer() const {
-  if (auto p = std::get_if<std::int64_t>(&v_)) return *p;
+  if (auto p = std::get_if<std::int64_t>(impl_ ? &impl_->v : nullptr)) return *p;
   wrong_type(*this, "an integer");
 }
 double Value::as_number() const {
-  if (auto p = std::get_if<std::int64_t>(&v_)) return static_cast<double>(*p);
-  if (auto p = std::get_if<double>(&v_)) return *p;
+  if (auto p = std::get_if<std::int64_t>(impl_ ? &impl_->v : nullptr)) return static_cast<double>(*p);
+  if (auto p = std::get_if<double>(impl_ ? &impl_->v : nullptr)) return *p;
   wrong_type(*this, "a number");
 }
 const std::string& Value::as_string() const {
-  if (auto p = std::get_if<std::string>(&v_)) return *p;
+  if (auto p = std::get_if<std::string>(impl_ ? &impl_->v : nullptr)) return *p;
   wrong_type(*this, "a string");
 }
 const Value::List& Value::as_list() const {
-  if (auto p = std::get_if<List>(&v_)) return *p;
+  if (auto p = std::get_if<List>(impl_ ? &impl_->v : nullptr)) return *p;
   wrong_type(*this, "a list");
 }
 const Value::Map& Value::as_map() const {
-  if (auto p = std::get_if<Map>(&v_)) return *p;
+  if (auto p = std::get_if<Map>(impl_ ? &impl_->v : nullptr)) return *p;
   wrong_type(*this, "a map");
 }
 const Value* Value::find(const std::string& key) const {
-  if (auto p = std::get_if<Map>(&v_))
+  if (auto p = std::get_if<Map>(impl_ ? &impl_->v : nullptr))
     for (const auto& [k, v] : *p)
       if (k == key) return &v;
   return nullptr;

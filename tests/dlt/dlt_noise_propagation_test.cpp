@@ -1,7 +1,7 @@
 // With Gaussian image noise the 3D error of the triangulation matches the error propagated
 // from the noise to first order.
 //
-// Formula. The estimator solves min Σ_c w_c ‖A_c X − b_c‖² (paper eq. 2, rows of camera c).
+// Formula. The estimator solves min Σ_c w_c ‖A_c X − b_c‖² (the DLT equations of Abdel-Aziz & Karara 1971, rows of camera c).
 // At the true point the residual of camera c's u row is D_c (û_c − u_c), D_c = L9 X + L10 Y
 // + L11 Z + 1, so a perturbation δ of the image coordinates moves the solution, to first
 // order, by δX = J⁺ δ with

@@ -145,7 +145,7 @@ TEST(DltTriangulation, WeightedSolutionEqualsDirectQrLeastSquares) {
   for (Eigen::Index i = 0; i < x.cols(); ++i) {
     std::vector<double> uv = observe_point(cams, x.col(i));
     for (auto& v : uv) v += noise(rng);
-    // Reference: the 8x3 system of paper eq. 2, rows scaled by √w, solved by Householder QR.
+    // Reference: the 8x3 system of DLT equations (Abdel-Aziz & Karara 1971), rows scaled by √w, solved by Householder QR.
     Eigen::Matrix<double, 8, 3> a;
     Eigen::Matrix<double, 8, 1> b;
     for (int c = 0; c < 4; ++c) {

@@ -34,6 +34,9 @@ host_fixture(picky good good/picky_plugin.cpp)
 
 # Broken plugins, one folder each (the duplicate pair shares one).
 host_fixture(wrong_abi wrong_abi broken/wrong_abi_plugin.cpp DEFINES FIXTURE_WRONG_SDK_MAJOR)
+# SDK minor - 1 and minor + 1: both refused while the major is 0 (kinelab/abi.hpp).
+host_fixture(older_minor older_minor broken/wrong_abi_plugin.cpp DEFINES FIXTURE_OLDER_SDK_MINOR)
+host_fixture(newer_minor newer_minor broken/wrong_abi_plugin.cpp DEFINES FIXTURE_NEWER_SDK_MINOR)
 host_fixture(eigen_align eigen_align broken/wrong_abi_plugin.cpp DEFINES FIXTURE_WRONG_EIGEN_ALIGN)
 host_fixture(missing_factory missing_factory broken/missing_factory_plugin.cpp)
 host_fixture(throwing_ctor throwing_ctor broken/throwing_ctor_plugin.cpp)
@@ -56,7 +59,7 @@ endfunction()
 host_test(host_units_test SOURCES sha256_test.cpp yaml_value_test.cpp suggest_test.cpp json_writer_test.cpp
                                   param_checker_test.cpp output_folder_test.cpp hashing_file_buf_test.cpp
                                   declaration_test.cpp
-                                  registry_test.cpp
+                                  registry_test.cpp abi_rule_test.cpp
           LIBRARIES kinelab_host)
 host_test(host_plugins_test SOURCES plugin_discovery_test.cpp broken_plugin_test.cpp)
 host_test(host_config_errors_test SOURCES config_error_check.cpp config_schema_errors_test.cpp
@@ -64,7 +67,7 @@ host_test(host_config_errors_test SOURCES config_error_check.cpp config_schema_e
                                           cli_usage_errors_test.cpp)
 host_test(host_run_test SOURCES run_record_test.cpp run_output_test.cpp run_failure_test.cpp
                                 run_dataflow_test.cpp)
-host_test(host_architecture_test SOURCES architecture_test.cpp)
+host_test(host_architecture_test SOURCES architecture_test.cpp public_headers_test.cpp header_surface.cpp)
 
 # The SDK as a lab uses it: install it, build sdk/examples/segment_length out of tree
 # against the installed package, run a pipeline with it (tests/host/sdk_package_test.sh).

@@ -27,6 +27,15 @@ std::vector<Broken> broken_fixtures() {
       {"wrong_abi", "wrong_abi",
        "built for kinelab SDK " + std::to_string(host.sdk_major + 1) + ".x, this host is SDK " +
            std::to_string(host.sdk_major) + ".x; rebuild the plugin against this SDK"},
+      // While the major is 0 every minor is breaking: minor - 1 and minor + 1 are refused alike.
+      {"older_minor", "older_minor",
+       "built for kinelab SDK " + std::to_string(host.sdk_major) + "." + std::to_string(host.sdk_minor - 1) +
+           ", this host is SDK " + std::to_string(host.sdk_major) + "." + std::to_string(host.sdk_minor) +
+           "; rebuild the plugin against this SDK"},
+      {"newer_minor", "newer_minor",
+       "built for kinelab SDK " + std::to_string(host.sdk_major) + "." + std::to_string(host.sdk_minor + 1) +
+           ", this host is SDK " + std::to_string(host.sdk_major) + "." + std::to_string(host.sdk_minor) +
+           "; rebuild the plugin against this SDK"},
       {"eigen_align", "eigen_align",
        "Eigen alignment " + std::to_string(other_align) + " bytes, this host uses " +
            std::to_string(host.eigen_max_align_bytes) +

@@ -2,7 +2,10 @@
 # The SDK package as a lab uses it: install the SDK from the build tree into a temporary
 # prefix, configure and build sdk/examples/segment_length out of tree against it
 # (find_package(kinelab), Ninja), then run a pipeline that uses the example plugin and
-# check the lengths it computed against the closed form of the fixture's points.
+# check the lengths it computed against the closed form of the fixture's points. The
+# package's version rule is checked too: the example asks for the SDK's own major.minor, and
+# asking for the minor before or after it fails at find_package (while the major is 0 every
+# minor is breaking); both SDK libraries and targets are installed, with major.minor SONAMEs.
 #
 # usage: sdk_package_test.sh CMAKE NINJA BUILD_DIR SOURCE_DIR KINELAB_CLI GOOD_FIXTURES_DIR PYTHON
 set -euo pipefail
@@ -27,6 +30,48 @@ config=$(find "$tmp/prefix" -name kinelabConfig.cmake | head -n 1)
 [ -f "$tmp/prefix/include/kinelab/plugin.hpp" ] || fail "SDK headers not installed"
 [ -f "$tmp/prefix/include/kinelab/sdk_export.hpp" ] || fail "generated export header not installed"
 [ ! -e "$tmp/prefix/include/kinelab/host" ] || fail "host headers were installed with the SDK"
+[ -f "$tmp/prefix/include/kinelab/toolkit_export.hpp" ] || fail "generated toolkit export header not installed"
+[ ! -e "$tmp/prefix/include/kinelab/io/uninitialized_allocator.hpp" ] || fail "an internal header was installed"
+[ -z "$(find "$tmp/prefix/include" -name triangulation_kernel.hpp)" ] || fail "the kernel switch header was installed"
+
+# 2b. The version rule, as the package states it. The SDK's version, from the package:
+version=$(sed -n 's/^set(PACKAGE_VERSION "\([0-9.]*\)")$/\1/p' "$(dirname "$config")/kinelabConfigVersion.cmake")
+major=${version%%.*} rest=${version#*.} minor=${rest%%.*}
+[ -n "$major" ] && [ -n "$minor" ] || fail "cannot read the package version from kinelabConfigVersion.cmake"
+# The example asks for exactly this major.minor.
+grep -q "^find_package(kinelab $major\.$minor REQUIRED)\$" "$example/CMakeLists.txt" \
+  || fail "the example does not ask for SDK $major.$minor: $(grep 'find_package(kinelab' "$example/CMakeLists.txt")"
+# SONAMEs carry major.minor while the major is 0 (the major from 1.0 on).
+soversion=$([ "$major" = 0 ] && echo "$major.$minor" || echo "$major")
+for lib in kinelab_sdk kinelab_toolkit; do
+  so=$(find "$tmp/prefix" -name "lib$lib.so.$version" | head -n 1)
+  [ -n "$so" ] || fail "lib$lib.so.$version not installed"
+  soname=$(objdump -p "$so" | sed -n 's/^ *SONAME *//p')
+  [ "$soname" = "lib$lib.so.$soversion" ] || fail "lib$lib SONAME is '$soname', expected lib$lib.so.$soversion"
+done
+# find_package with another version: a minimal project per requested version.
+probe() {  # probe <requested version>: configures a project that asks for it; prints the log
+  local dir="$tmp/probe-$1"
+  mkdir -p "$dir"
+  printf 'cmake_minimum_required(VERSION 3.25)\nproject(probe LANGUAGES CXX)\nfind_package(kinelab %s REQUIRED)\n%s\n' \
+    "$1" 'foreach(t kinelab::sdk kinelab::toolkit)
+  if(NOT TARGET ${t})
+    message(FATAL_ERROR "no target ${t}")
+  endif()
+endforeach()' > "$dir/CMakeLists.txt"
+  "$cmake" -S "$dir" -B "$dir/build" -G Ninja -DCMAKE_MAKE_PROGRAM="$ninja" -DCMAKE_PREFIX_PATH="$tmp/prefix" > "$dir/log" 2>&1
+}
+probe "$major.$minor" || { cat "$tmp/probe-$major.$minor/log"; fail "find_package(kinelab $major.$minor) failed"; }
+for other in "$major.$((minor + 1))" $([ "$minor" -gt 0 ] && echo "$major.$((minor - 1))"); do
+  if [ "$major" = 0 ] || [ "$other" = "$major.$((minor + 1))" ]; then
+    if probe "$other"; then fail "find_package(kinelab $other) accepted the $version package"; fi
+    grep -q "kinelab" "$tmp/probe-$other/log" && grep -q "$version" "$tmp/probe-$other/log" \
+      || { cat "$tmp/probe-$other/log"; fail "find_package(kinelab $other) failed without naming the package version"; }
+  fi
+done
+# The package asks for exactly the Eigen the SDK was built with (the host checks it at load).
+grep -q '^find_dependency(Eigen3 [0-9][0-9.]* EXACT NO_MODULE)$' "$(dirname "$config")/kinelabConfig.cmake" \
+  || fail "kinelabConfig.cmake does not ask for an exact Eigen version: $(grep Eigen3 "$(dirname "$config")/kinelabConfig.cmake")"
 
 # 3. Configure and build the example out of tree against the installed package only.
 "$cmake" -S "$example" -B "$tmp/build" -G Ninja -DCMAKE_MAKE_PROGRAM="$ninja" -DCMAKE_BUILD_TYPE=Release \
@@ -76,4 +121,4 @@ for f, row in enumerate(rows):
         assert err < 1e-12, (f, name, row[name], landmarks_apart * unit)
 print("segment lengths of 20 frames match the closed form; worst error %.3g m" % worst)
 PY
-echo "PASS: SDK installed, example built out of tree, pipeline lengths correct"
+echo "PASS: SDK $version installed (find_package accepts $major.$minor only), example built out of tree, pipeline lengths correct"

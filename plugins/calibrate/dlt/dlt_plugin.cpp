@@ -1,5 +1,5 @@
-// calibrate.dlt: DLT calibration of every camera from control points (the paper's step 2,
-// eq. 1 solved for L1..L11 per camera), with a residual report and the calibration files.
+// calibrate.dlt: DLT calibration of every camera from control points (the paper's step 2;
+// the DLT of Abdel-Aziz & Karara 1971 solved for L1..L11 per camera), with a residual report and the calibration files.
 #include <cmath>
 #include <memory>
 #include <sstream>
@@ -105,7 +105,7 @@ class CalibrateDltPlugin final : public kinelab::Plugin {
         .version = "1.0.0",
         .summary = "DLT calibration of every camera from control points (11 or 16 parameters)",
         .doc =
-            "Calibrates each camera by the direct linear transformation (paper eq. 1) from control points of "
+            "Calibrates each camera by the direct linear transformation (Abdel-Aziz & Karara 1971) from control points of "
             "known position (`control_points`, CSV `name,X,Y,Z`) and their pixel coordinates in that camera's "
             "view (`image_points`, camera -> CSV `name,u,v`). A point a view does not show (absent, or empty/NaN "
             "u and v) is skipped for that view only. Coordinates are Hartley-normalised before the SVD solve, so "

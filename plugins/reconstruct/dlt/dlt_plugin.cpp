@@ -1,5 +1,5 @@
 // reconstruct.dlt: 3D landmark positions from the synchronised 2D points of 2..N cameras and
-// their DLT calibration (the paper's step 2, eq. 2), per point per frame with every camera
+// their DLT calibration (the paper's step 2; the DLT of Abdel-Aziz & Karara 1971), per point per frame with every camera
 // that sees it, with the reprojection residual and the number of cameras used.
 #include <cmath>
 #include <limits>
@@ -156,7 +156,7 @@ class ReconstructDltPlugin final : public kinelab::Plugin {
         .summary = "3D landmarks from synchronised 2D points of 2..N cameras by DLT least squares",
         .doc =
             "For every landmark in every frame, uses every camera that sees it: the two linear DLT equations "
-            "per camera (paper eq. 2; image points of 16-parameter cameras are lens-corrected first) are "
+            "per camera (Abdel-Aziz & Karara 1971; image points of 16-parameter cameras are lens-corrected first) are "
             "solved by least squares, each camera's pair weighted by `weights`. Stores the RMS reprojection "
             "residual (px, over the cameras used, with lens terms) and the number of cameras used. With "
             "`max_residual_px` and at least 3 cameras, while the residual is above it, the camera whose removal "

@@ -5,6 +5,7 @@
 /// The host catches everything at the plugin boundary and converts it to a message that
 /// names the stage id and the plugin while the plugin's library is still loaded.
 
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -27,10 +28,11 @@ class KINELAB_SDK_EXPORT ParamError : public Error {
   ParamError(std::string param, const std::string& message);
   ~ParamError() override;
   /// The declared parameter name the error is about.
-  const std::string& param() const noexcept { return param_; }
+  const std::string& param() const noexcept;
 
  private:
-  std::string param_;
+  struct Impl;                        // the parameter name
+  std::shared_ptr<const Impl> impl_;  // pimpl, shared: copying an exception must not throw
 };
 
 /// Bad input data: a malformed file, a missing column, too few points to calibrate...

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <limits>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -80,12 +81,19 @@ struct KINELAB_SDK_EXPORT ParamSpec {
 /// that has a default. Paths are absolute (resolved against the config file's folder).
 class KINELAB_SDK_EXPORT Params {
  public:
-  Params() = default;
+  /// No parameters.
+  Params();
   /// Used by the host: `values` already checked against the declarations.
-  explicit Params(std::map<std::string, Value> values) : values_(std::move(values)) {}
+  explicit Params(std::map<std::string, Value> values);
+  Params(const Params& other);
+  /// Takes over `other`'s values; `other` is left with none.
+  Params(Params&& other) noexcept;
+  Params& operator=(const Params& other);
+  Params& operator=(Params&& other) noexcept;
+  ~Params();
 
   /// True when the parameter has a value (set or defaulted).
-  bool has(const std::string& name) const { return values_.count(name) != 0; }
+  bool has(const std::string& name) const;
   /// The raw value; throws ParamError when absent.
   const Value& value(const std::string& name) const;
   bool boolean(const std::string& name) const;
@@ -99,10 +107,11 @@ class KINELAB_SDK_EXPORT Params {
   std::vector<std::pair<std::string, std::string>> string_map(const std::string& name) const;
   std::vector<std::pair<std::string, std::filesystem::path>> path_map(const std::string& name) const;
   /// All values, by name.
-  const std::map<std::string, Value>& all() const { return values_; }
+  const std::map<std::string, Value>& all() const;
 
  private:
-  std::map<std::string, Value> values_;
+  struct Impl;                  // the values by name
+  std::unique_ptr<Impl> impl_;  // pimpl; null when there are no parameters
 };
 
 }  // namespace kinelab

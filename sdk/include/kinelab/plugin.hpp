@@ -65,6 +65,14 @@ struct PluginInfo {
 /// The data delivered to a stage, by input port.
 class KINELAB_SDK_EXPORT Inputs {
  public:
+  /// No values on any port.
+  Inputs();
+  Inputs(const Inputs& other);
+  Inputs(Inputs&& other) noexcept;
+  Inputs& operator=(const Inputs& other);
+  Inputs& operator=(Inputs&& other) noexcept;
+  ~Inputs();
+
   /// Values delivered to `port` (empty when none).
   const std::vector<Data>& port(std::string_view name) const;
   /// The single value of a `one` port; throws Error when absent.
@@ -90,12 +98,21 @@ class KINELAB_SDK_EXPORT Inputs {
   void add(const std::string& port, Data value);
 
  private:
-  std::vector<std::pair<std::string, std::vector<Data>>> ports_;
+  struct Impl;                  // the values by port
+  std::unique_ptr<Impl> impl_;  // pimpl; null while no value was added
 };
 
 /// What a stage gives, by output port.
 class KINELAB_SDK_EXPORT Outputs {
  public:
+  /// Nothing added yet.
+  Outputs();
+  Outputs(const Outputs& other);
+  Outputs(Outputs&& other) noexcept;
+  Outputs& operator=(const Outputs& other);
+  Outputs& operator=(Outputs&& other) noexcept;
+  ~Outputs();
+
   /// Adds a value to output `port` (call several times for a `many` port).
   template <class T> void add(const std::string& port, std::shared_ptr<const T> value) {
     add_data(port, Data(std::move(value)));
@@ -105,10 +122,11 @@ class KINELAB_SDK_EXPORT Outputs {
   }
   void add_data(const std::string& port, Data value);
   /// Everything added, in order.
-  const std::vector<std::pair<std::string, Data>>& items() const { return items_; }
+  const std::vector<std::pair<std::string, Data>>& items() const;
 
  private:
-  std::vector<std::pair<std::string, Data>> items_;
+  struct Impl;                  // the values added, in order
+  std::unique_ptr<Impl> impl_;  // pimpl; null while nothing was added
 };
 
 /// Log levels.

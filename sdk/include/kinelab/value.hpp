@@ -4,9 +4,10 @@
 /// string, list or map, with the line and column it came from.
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <utility>
-#include <variant>
+#include <variant>  // not needed here any more; kept for the files that relied on it
 #include <vector>
 
 #include "kinelab/sdk_export.hpp"
@@ -21,17 +22,24 @@ class KINELAB_SDK_EXPORT Value {
   using List = std::vector<Value>;
   using Map = std::vector<std::pair<std::string, Value>>;
 
-  Value() = default;
-  Value(bool b) : v_(b) {}
-  Value(std::int64_t i) : v_(i) {}
-  Value(int i) : v_(static_cast<std::int64_t>(i)) {}
-  Value(double d) : v_(d) {}
-  Value(std::string s) : v_(std::move(s)) {}
-  Value(const char* s) : v_(std::string(s)) {}
-  Value(List l) : v_(std::move(l)) {}
-  Value(Map m) : v_(std::move(m)) {}
+  /// A null value.
+  Value();
+  Value(bool b);
+  Value(std::int64_t i);
+  Value(int i);
+  Value(double d);
+  Value(std::string s);
+  Value(const char* s);
+  Value(List l);
+  Value(Map m);
+  Value(const Value& other);
+  /// Takes over `other`'s content; `other` becomes null (its line and column stay).
+  Value(Value&& other) noexcept;
+  Value& operator=(const Value& other);
+  Value& operator=(Value&& other) noexcept;
+  ~Value();
 
-  Type type() const { return static_cast<Type>(v_.index()); }
+  Type type() const;
   bool is_null() const { return type() == Type::null; }
   bool is_bool() const { return type() == Type::boolean; }
   bool is_integer() const { return type() == Type::integer; }
@@ -67,7 +75,8 @@ class KINELAB_SDK_EXPORT Value {
   int key_column = 0;  ///< for a map entry's value: 1-based column of its key
 
  private:
-  std::variant<std::monostate, bool, std::int64_t, double, std::string, List, Map> v_;
+  struct Impl;                  // the content (a variant of the types above)
+  std::unique_ptr<Impl> impl_;  // pimpl; null for a null value
 };
 
 }  // namespace kinelab

@@ -1,4 +1,4 @@
-// 11-parameter DLT calibration (paper eq. 1 solved for L1..L11 from control points) with
+// 11-parameter DLT calibration (Abdel-Aziz & Karara 1971, solved for L1..L11 from control points) with
 // Hartley normalisation, plus the checks that refuse data which cannot calibrate a camera.
 #include <algorithm>
 #include <cmath>
@@ -107,7 +107,7 @@ Eigen::Matrix<double, 3, 4> solve_linear(const Eigen::Matrix3Xd& object, const E
   for (Eigen::Index i = 0; i < n; ++i) {
     const Eigen::Vector4d x = frames.object * object.col(i).homogeneous();
     const Eigen::Vector3d u = frames.image * image_px.col(i).homogeneous();
-    // Rows of P̃ x − u (P̃₃ x) = 0 (paper eq. 1 multiplied out).
+    // Rows of P̃ x − u (P̃₃ x) = 0 (the DLT projection multiplied out).
     a.block<1, 4>(2 * i, 0) = x.transpose();
     a.block<1, 4>(2 * i, 8) = -u.x() * x.transpose();
     a.block<1, 4>(2 * i + 1, 4) = x.transpose();

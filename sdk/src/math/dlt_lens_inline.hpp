@@ -10,7 +10,7 @@ namespace kinelab::dlt::detail {
 
 /// Ideal pixel of (x, y, z); returns false when the point is in the focal plane.
 inline bool project_ideal_inline(const Coefficients& L, double x, double y, double z, double& u, double& v) {
-  const double w = L[8] * x + L[9] * y + L[10] * z + 1.0;  // denominator of paper eq. 1
+  const double w = L[8] * x + L[9] * y + L[10] * z + 1.0;  // denominator of the DLT projection
   if (w == 0.0) return false;
   const double inv = 1.0 / w;
   u = (L[0] * x + L[1] * y + L[2] * z + L[3]) * inv;

@@ -1,4 +1,4 @@
-// DLT projection (paper eq. 1), lens distortion (L12..L16) and coefficient conversions.
+// DLT projection (Abdel-Aziz & Karara 1971), lens distortion (L12..L16) and coefficient conversions.
 #include <cmath>
 #include <limits>
 

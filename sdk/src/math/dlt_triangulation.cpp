@@ -1,4 +1,4 @@
-// Multi-camera DLT triangulation (paper eq. 2): per point, the two linear equations of every
+// Multi-camera DLT triangulation (Abdel-Aziz & Karara 1971): per point, the two linear equations of every
 // camera that sees it, solved by weighted least squares through the 3x3 normal equations;
 // RMS reprojection residual; dropping the worst camera while the residual is too large.
 //

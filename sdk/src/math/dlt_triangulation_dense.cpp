@@ -12,7 +12,7 @@
 // set, inside a `#pragma GCC target` region, and the widest the CPU has is picked at run time.
 //
 // Why it gives the general kernel's bits: the arithmetic is solve_block()'s, operation for
-// operation and in the same order (paper eq. 2's two equations per camera, the 3x3 normal
+// operation and in the same order (the two DLT equations per camera, the 3x3 normal
 // equations, the adjugate solve, the RMS residual), every operation is a correctly rounded
 // IEEE one, and no target here enables FMA, so nothing can be contracted. A point's result
 // depends on that point alone, whatever its lane or block width. Points outside the common

@@ -44,7 +44,7 @@ inline __attribute__((always_inline)) void dense_range(const DenseJob& job, Eige
       seen[c] = s ? one : zero;
       uo[c] = s ? u : zero;
       vo[c] = s ? v : zero;
-      // Camera c's two equations (paper eq. 2) into the normal equations, as solve_block().
+      // Camera c's two DLT equations (Abdel-Aziz & Karara 1971) into the normal equations, as solve_block().
       const Coefficients& L = cams[c].dlt;
       const V w = seen[c] * weights[c];
       count += seen[c];

@@ -2,8 +2,9 @@
 /// \file
 /// Direct linear transformation (DLT, Abdel-Aziz & Karara 1971): camera calibration from
 /// control points, projection, lens distortion, and multi-camera triangulation. This is the
-/// paper's step 2 (Yamada et al. 1987, eqs. 1-2: the 11 coefficients of each camera from
-/// known control points, then each landmark's X, Y, Z from two or more cameras).
+/// paper's step 2 (Yamada et al. 1987: the 11 coefficients of each camera from known control
+/// points, then each landmark's X, Y, Z from two or more cameras); the equations below are
+/// Abdel-Aziz & Karara's (the paper's eqs 1-2 are its stick-picture rotations, not the DLT).
 ///
 /// ## The 11-parameter model
 ///   u = (L1 X + L2 Y + L3 Z + L4) / (L9 X + L10 Y + L11 Z + 1)
@@ -46,7 +47,7 @@
 ///
 /// ## Triangulation (triangulate_point, triangulate_tracks)
 /// For one point and every camera c that sees it at (u, v) (lens-corrected first for
-/// 16-parameter cameras), the two linear DLT equations (paper eq. 2)
+/// 16-parameter cameras), the two linear DLT equations (Abdel-Aziz & Karara 1971)
 ///   (L1 − u L9) X + (L2 − u L10) Y + (L3 − u L11) Z = u − L4
 ///   (L5 − v L9) X + (L6 − v L10) Y + (L7 − v L11) Z = v − L8
 /// are stacked (a camera whose lens correction fails is left out), each camera's pair
