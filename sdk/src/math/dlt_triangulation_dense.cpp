@@ -19,6 +19,7 @@
 // case (too few cameras, an unsolvable system, a residual above max_residual_px) go to the
 // general kernel (triangulate_observed) one by one.
 #include "dlt_triangulation_dense.hpp"
+#include "triangulation_kernel.hpp"
 
 #include <immintrin.h>
 
