@@ -47,6 +47,30 @@ TEST(CsvTable, ReadsHeaderAndNumbers) {
   EXPECT_FALSE(t.column("b").has_value());
 }
 
+// The values live behind the table's pimpl: a copy owns its own, a move hands them over
+// and leaves the source an empty table (no rows, no values), never one whose at() reads
+// freed storage.
+TEST(CsvTable, CopiesOwnTheirValuesAndMovesLeaveAnEmptyTable) {
+  auto original = kinelab::io::parse_csv("a,b\n1,2\n3,4\n", "t.csv");
+  const kinelab::io::CsvTable copy = original;
+  ASSERT_EQ(copy.values().size(), 4u);
+  EXPECT_NE(copy.values().data(), original.values().data());
+  EXPECT_TRUE(std::ranges::equal(copy.values(), original.values()));
+  const double* storage = original.values().data();
+  const kinelab::io::CsvTable moved = std::move(original);
+  EXPECT_EQ(moved.values().data(), storage);  // handed over, not copied
+  EXPECT_EQ(moved.at(1, 1), 4.0);
+  EXPECT_EQ(moved.row(1)[0], 3.0);
+  EXPECT_EQ(original.rows, 0u);     // NOLINT(bugprone-use-after-move): the state is specified
+  EXPECT_EQ(original.columns, 0u);  // NOLINT(bugprone-use-after-move)
+  EXPECT_TRUE(original.values().empty());
+  kinelab::io::CsvTable assigned;
+  EXPECT_TRUE(assigned.values().empty());
+  assigned = copy;
+  EXPECT_EQ(assigned.at(0, 1), 2.0);
+  EXPECT_EQ(assigned.names(), (std::vector<std::string>{"a", "b"}));
+}
+
 TEST(CsvTable, EmptyCellsAndNaNAreMissing) {
   const auto t = parse_csv("a,b,c,d\n,NaN,nan, \n1,,2,\n", "f.csv");
   ASSERT_EQ(t.rows, 2u);

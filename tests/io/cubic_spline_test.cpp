@@ -5,6 +5,7 @@
 #include <limits>
 #include <random>
 #include <sstream>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -138,6 +139,22 @@ TEST(NaturalCubicSpline, ShortcutsDoNotChangeABit) {
     ASSERT_EQ(out[k], want) << x[k];
     ASSERT_EQ(s(x[k]), want) << x[k];
   }
+}
+
+// The state is behind a pimpl: a copy is independent of the original, a moved-from spline
+// can be assigned again.
+TEST(NaturalCubicSpline, CopiesAreIndependentAndMovedFromSplinesCanBeReassigned) {
+  const std::vector<double> t{0, 1, 2, 3}, y{0, 1, 0, 1}, other{5, 4, 6, 5};
+  NaturalCubicSpline a(t, y);
+  NaturalCubicSpline copy = a;
+  a.fit(t, other);
+  EXPECT_EQ(copy(1.5), NaturalCubicSpline(t, y)(1.5));
+  EXPECT_EQ(a(1.5), NaturalCubicSpline(t, other)(1.5));
+  NaturalCubicSpline moved = std::move(a);
+  EXPECT_EQ(moved(2.0), 6.0);
+  a = copy;  // NOLINT(bugprone-use-after-move): assigning a moved-from spline is allowed
+  EXPECT_EQ(a.knots(), 4u);
+  EXPECT_EQ(a(1.5), copy(1.5));
 }
 
 TEST(NaturalCubicSpline, RefusesBadKnots) {
