@@ -143,8 +143,9 @@ kinelab::Points2D read_deeplabcut(const kinelab::io::CsvTable& table, const Read
   points.first_frame = frames.first_frame;
   points.t0_s = static_cast<double>(frames.first_frame) / options.fps;
   points.resize_missing(static_cast<Eigen::Index>(frames.frames));
+  const double* const values = table.values().data();  // once: values() is not inline
   for (std::size_t r = 0; r < table.rows; ++r) {
-    const double* in = table.row_data(r);
+    const double* in = values + r * table.columns;
     double* out = points.uv_px.row(static_cast<Eigen::Index>(frames.row_of[r])).data();
     for (std::size_t l = 0; l < first_column.size(); ++l) {
       const double x = in[first_column[l]], y = in[first_column[l] + 1], p = in[first_column[l] + 2];

@@ -74,9 +74,10 @@ kinelab::Points2D read_points2d(const kinelab::io::CsvTable& table, const ReadOp
   // image_height − 1 − row counted from the top, see points2d_plugin.cpp.
   const double flip_base = static_cast<double>(options.image_height_px) - 1.0;
   const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double* const values = table.values().data();  // once: values() is not inline
   auto copy_rows = [&](std::size_t r0, std::size_t r1, ReadReport& part) {
     for (std::size_t r = r0; r < r1; ++r) {
-      const double* in = table.row_data(r) + 1;
+      const double* in = values + r * table.columns + 1;
       double* out = points.uv_px.row(static_cast<Eigen::Index>(frames.row_of[r])).data();
       for (Eigen::Index l = 0; l < landmarks; ++l) {
         const double u = in[2 * l];

@@ -244,8 +244,9 @@ Points3D read_points3d_csv(const CsvTable& table, const Points3dReadOptions& opt
   points.resize_missing(static_cast<Eigen::Index>(frames.frames));
   const Eigen::Index n = points.landmark_count();
   const double scale = options.metres_per_unit;
+  const double* const values = table.values().data();  // once: values() is not inline
   for (std::size_t r = 0; r < table.rows; ++r) {
-    const double* in = table.row_data(r) + first;
+    const double* in = values + r * table.columns + first;
     double* out = points.xyz_m.data() + frames.row_of[r] * 3 * n;
     for (Eigen::Index l = 0; l < n; ++l) {
       const double x = in[3 * l], y = in[3 * l + 1], z = in[3 * l + 2];

@@ -49,8 +49,8 @@ KINELAB_TOOLKIT_EXPORT CsvTable parse_csv(std::string_view text, std::string sou
 ///
 /// The numbers are owned by the table and seen through values() / row(): their storage is
 /// the SDK's own (filled by the parser in place, never zeroed first) and not part of the
-/// API. Loops over many cells take values() or row() once and index the span; at() and
-/// row_data() are for a few cells.
+/// API. values() is one call into the library (not inline), so a loop over many rows or
+/// cells takes values() once and indexes the span; at(), row() and row_data() are for a few.
 class KINELAB_TOOLKIT_EXPORT CsvTable {
  public:
   std::string source;                             ///< file name used in messages
