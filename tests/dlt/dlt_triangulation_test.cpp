@@ -145,7 +145,7 @@ TEST(DltTriangulation, WeightedSolutionEqualsDirectQrLeastSquares) {
   for (Eigen::Index i = 0; i < x.cols(); ++i) {
     std::vector<double> uv = observe_point(cams, x.col(i));
     for (auto& v : uv) v += noise(rng);
-    // Reference: the 8x3 system of paper eq. 2, rows scaled by √w, solved by Householder QR.
+    // Reference: the 8x3 system of DLT equations (Abdel-Aziz & Karara 1971), rows scaled by √w, solved by Householder QR.
     Eigen::Matrix<double, 8, 3> a;
     Eigen::Matrix<double, 8, 1> b;
     for (int c = 0; c < 4; ++c) {
@@ -269,7 +269,7 @@ TEST(DltTriangulation, TracksEqualPointByPointWithAnyThreadCount) {
   Points3D one, two;
   for (Points3D* p : {&one, &two}) {
     p->landmarks = {"a", "b", "c", "d", "e"};
-    p->resize_for_overwrite(frames);
+    p->resize_missing(frames);
     // Garbage in every cell: triangulate_tracks must set each one (missing points included).
     p->xyz_m.setConstant(12345.0);
     p->residual_px.setConstant(-1.0);

@@ -45,6 +45,9 @@ host_fixture(slow good good/slow_plugin.cpp)
 
 # Broken plugins, one folder each (the duplicate pair shares one).
 host_fixture(wrong_abi wrong_abi broken/wrong_abi_plugin.cpp DEFINES FIXTURE_WRONG_SDK_MAJOR)
+# SDK minor - 1 and minor + 1: both refused while the major is 0 (kinelab/abi.hpp).
+host_fixture(older_minor older_minor broken/wrong_abi_plugin.cpp DEFINES FIXTURE_OLDER_SDK_MINOR)
+host_fixture(newer_minor newer_minor broken/wrong_abi_plugin.cpp DEFINES FIXTURE_NEWER_SDK_MINOR)
 host_fixture(eigen_align eigen_align broken/wrong_abi_plugin.cpp DEFINES FIXTURE_WRONG_EIGEN_ALIGN)
 host_fixture(missing_factory missing_factory broken/missing_factory_plugin.cpp)
 host_fixture(throwing_ctor throwing_ctor broken/throwing_ctor_plugin.cpp)
@@ -69,7 +72,7 @@ host_test(host_units_test SOURCES sha256_test.cpp yaml_value_test.cpp suggest_te
                                   param_checker_test.cpp output_folder_test.cpp hashing_file_buf_test.cpp
                                   declaration_test.cpp data_kinds_test.cpp number_text_test.cpp
                                   progress_reporter_test.cpp
-                                  registry_test.cpp
+                                  registry_test.cpp abi_rule_test.cpp
           LIBRARIES kinelab_host)
 host_test(host_plugins_test SOURCES plugin_discovery_test.cpp broken_plugin_test.cpp plugin_manifest_test.cpp
                                     lazy_loading_test.cpp)
@@ -82,7 +85,7 @@ host_test(host_config_errors_test SOURCES config_error_check.cpp config_schema_e
 host_test(host_run_test SOURCES run_record_test.cpp run_output_test.cpp run_failure_test.cpp
                                 run_dataflow_test.cpp run_interrupt_test.cpp run_progress_test.cpp
                                 display_test.cpp)
-host_test(host_architecture_test SOURCES architecture_test.cpp)
+host_test(host_architecture_test SOURCES architecture_test.cpp public_headers_test.cpp header_surface.cpp)
 
 # The SDK as a lab uses it: install it, build sdk/examples/segment_length out of tree
 # against the installed package, run a pipeline with it (tests/host/sdk_package_test.sh).

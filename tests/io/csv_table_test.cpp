@@ -1,4 +1,5 @@
 // The CSV reader: values, missing cells, and the file:line messages of malformed files.
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -44,6 +45,30 @@ TEST(CsvTable, ReadsHeaderAndNumbers) {
   EXPECT_EQ(t.where(1), "f.csv:3");
   EXPECT_EQ(t.column("a_y"), 2u);
   EXPECT_FALSE(t.column("b").has_value());
+}
+
+// The values live behind the table's pimpl: a copy owns its own, a move hands them over
+// and leaves the source an empty table (no rows, no values), never one whose at() reads
+// freed storage.
+TEST(CsvTable, CopiesOwnTheirValuesAndMovesLeaveAnEmptyTable) {
+  auto original = kinelab::io::parse_csv("a,b\n1,2\n3,4\n", "t.csv");
+  const kinelab::io::CsvTable copy = original;
+  ASSERT_EQ(copy.values().size(), 4u);
+  EXPECT_NE(copy.values().data(), original.values().data());
+  EXPECT_TRUE(std::ranges::equal(copy.values(), original.values()));
+  const double* storage = original.values().data();
+  const kinelab::io::CsvTable moved = std::move(original);
+  EXPECT_EQ(moved.values().data(), storage);  // handed over, not copied
+  EXPECT_EQ(moved.at(1, 1), 4.0);
+  EXPECT_EQ(moved.row(1)[0], 3.0);
+  EXPECT_EQ(original.rows, 0u);     // NOLINT(bugprone-use-after-move): the state is specified
+  EXPECT_EQ(original.columns, 0u);  // NOLINT(bugprone-use-after-move)
+  EXPECT_TRUE(original.values().empty());
+  kinelab::io::CsvTable assigned;
+  EXPECT_TRUE(assigned.values().empty());
+  assigned = copy;
+  EXPECT_EQ(assigned.at(0, 1), 2.0);
+  EXPECT_EQ(assigned.names(), (std::vector<std::string>{"a", "b"}));
 }
 
 TEST(CsvTable, EmptyCellsAndNaNAreMissing) {
@@ -101,7 +126,7 @@ TEST(CsvTable, ShortDecimalsEqualFromChars) {
   for (std::size_t i = 0; i < cells.size(); ++i) {
     double expected = 0.0;
     std::from_chars(cells[i].data(), cells[i].data() + cells[i].size(), expected);
-    ASSERT_EQ(std::memcmp(&expected, &t.values[i], sizeof(double)), 0) << cells[i];
+    ASSERT_EQ(std::memcmp(&expected, &t.values()[i], sizeof(double)), 0) << cells[i];
   }
 }
 
@@ -172,9 +197,9 @@ TEST(CsvTable, ThreadsGiveTheSameTableAndTheFirstError) {
   ASSERT_EQ(par.rows, 100000u);
   EXPECT_EQ(par.rows, one.rows);
   EXPECT_EQ(par.line_numbers, one.line_numbers);
-  ASSERT_EQ(par.values.size(), one.values.size());
-  for (std::size_t i = 0; i < one.values.size(); ++i)
-    ASSERT_TRUE(par.values[i] == one.values[i] || (std::isnan(par.values[i]) && std::isnan(one.values[i]))) << i;
+  ASSERT_EQ(par.values().size(), one.values().size());
+  for (std::size_t i = 0; i < one.values().size(); ++i)
+    ASSERT_TRUE(par.values()[i] == one.values()[i] || (std::isnan(par.values()[i]) && std::isnan(one.values()[i]))) << i;
   EXPECT_EQ(par.at(99999, 0), 99999.0);
   EXPECT_EQ(par.where(99999), one.where(99999));
 
@@ -225,7 +250,7 @@ TEST(CsvTable, ReadsMappedFilesPipesAndEmptyFilesAlike) {
   const auto mapped = kinelab::io::read_csv(dir / "big.csv", two_threads);
   const auto parsed = kinelab::io::parse_csv(text, "big.csv");
   ASSERT_EQ(mapped.rows, 20000u);
-  EXPECT_TRUE(mapped.values == parsed.values);
+  EXPECT_TRUE(std::ranges::equal(mapped.values(), parsed.values()));
   EXPECT_EQ(mapped.line_numbers, parsed.line_numbers);
 
   const auto fifo = dir / "pipe.csv";
@@ -233,7 +258,7 @@ TEST(CsvTable, ReadsMappedFilesPipesAndEmptyFilesAlike) {
   std::thread writer([&] { kinelab::test::write_file(fifo, text); });
   const auto piped = kinelab::io::read_csv(fifo);
   writer.join();
-  EXPECT_TRUE(piped.values == parsed.values);
+  EXPECT_TRUE(std::ranges::equal(piped.values(), parsed.values()));
 
   kinelab::test::write_file(dir / "empty.csv", "");
   try {

@@ -6,6 +6,7 @@
 /// names the stage id and the plugin while the plugin's library is still loaded.
 
 #include <cstddef>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -31,13 +32,13 @@ class KINELAB_SDK_EXPORT ParamError : public Error {
   ParamError(std::string param, std::string key, const std::string& message);
   ~ParamError() override;
   /// The declared parameter name the error is about.
-  const std::string& param() const noexcept { return param_; }
+  const std::string& param() const noexcept;
   /// The map key the error is about; empty when it is about the whole parameter.
-  const std::string& key() const noexcept { return key_; }
+  const std::string& key() const noexcept;
 
  private:
-  std::string param_;
-  std::string key_;
+  struct Impl;                        // the parameter name and map key
+  std::shared_ptr<const Impl> impl_;  // pimpl, shared: copying an exception must not throw
 };
 
 /// Thrown from Stage::describe(): camera `name` of value `index` on input port `port` does
@@ -49,14 +50,13 @@ class KINELAB_SDK_EXPORT InputNameError : public Error {
  public:
   InputNameError(std::string port, std::size_t index, std::string name, const std::string& message);
   ~InputNameError() override;
-  const std::string& port() const noexcept { return port_; }
-  std::size_t index() const noexcept { return index_; }
-  const std::string& name() const noexcept { return name_; }
+  const std::string& port() const noexcept;
+  std::size_t index() const noexcept;
+  const std::string& name() const noexcept;
 
  private:
-  std::string port_;
-  std::size_t index_;
-  std::string name_;
+  struct Impl;                        // port, index and name
+  std::shared_ptr<const Impl> impl_;  // pimpl, shared: copying an exception must not throw
 };
 
 /// A plugin read a parameter as another type than it declared (e.g. Params::number on a
@@ -67,12 +67,13 @@ class KINELAB_SDK_EXPORT ParamTypeError : public Error {
   /// `declared` as in the docs ("string", "map<number>"), `requested` e.g. "a number".
   ParamTypeError(std::string param, std::string declared, std::string requested);
   ~ParamTypeError() override;
-  const std::string& param() const noexcept { return param_; }
-  const std::string& declared() const noexcept { return declared_; }
-  const std::string& requested() const noexcept { return requested_; }
+  const std::string& param() const noexcept;
+  const std::string& declared() const noexcept;
+  const std::string& requested() const noexcept;
 
  private:
-  std::string param_, declared_, requested_;
+  struct Impl;                        // param, declared and requested
+  std::shared_ptr<const Impl> impl_;  // pimpl, shared: copying an exception must not throw
 };
 
 /// Bad input data: a malformed file, a missing column, too few points to calibrate...

@@ -9,6 +9,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -81,17 +82,23 @@ struct KINELAB_SDK_EXPORT ParamSpec {
 /// that has a default. Paths are absolute (resolved against the config file's folder).
 class KINELAB_SDK_EXPORT Params {
  public:
-  Params() = default;
+  /// No parameters.
+  Params();
   /// Used by the host: `values` already checked against the declarations.
-  explicit Params(std::map<std::string, Value> values) : values_(std::move(values)) {}
+  explicit Params(std::map<std::string, Value> values);
   /// Used by the host: also the declared type of every parameter, so that an accessor of
   /// another type (Params::number on a declared string) throws ParamTypeError, the plugin's
   /// bug, rather than a ParamError about the user's value.
-  Params(std::map<std::string, Value> values, std::map<std::string, ParamType> declared)
-      : values_(std::move(values)), declared_(std::move(declared)) {}
+  Params(std::map<std::string, Value> values, std::map<std::string, ParamType> declared);
+  Params(const Params& other);
+  /// Takes over `other`'s values; `other` is left with none.
+  Params(Params&& other) noexcept;
+  Params& operator=(const Params& other);
+  Params& operator=(Params&& other) noexcept;
+  ~Params();
 
   /// True when the parameter has a value (set or defaulted).
-  bool has(const std::string& name) const { return values_.count(name) != 0; }
+  bool has(const std::string& name) const;
   /// The raw value; throws ParamError when absent.
   const Value& value(const std::string& name) const;
   bool boolean(const std::string& name) const;
@@ -105,14 +112,14 @@ class KINELAB_SDK_EXPORT Params {
   std::vector<std::pair<std::string, std::string>> string_map(const std::string& name) const;
   std::vector<std::pair<std::string, std::filesystem::path>> path_map(const std::string& name) const;
   /// All values, by name.
-  const std::map<std::string, Value>& all() const { return values_; }
+  const std::map<std::string, Value>& all() const;
 
  private:
   template <class F>
   auto checked(const std::string& name, const char* requested, F&& f) const -> decltype(f());
 
-  std::map<std::string, Value> values_;
-  std::map<std::string, ParamType> declared_;
+  struct Impl;                  // the values and declared types by name
+  std::unique_ptr<Impl> impl_;  // pimpl; null when there are no parameters
 };
 
 /// Why `value` does not fit `spec` (type, range, choices), or nothing when it does, e.g.

@@ -14,6 +14,14 @@
 #include <vector>
 
 #include <boost/config.hpp>
+// BOOST_DLL_ALIAS (alias.hpp) uses nothing of a filesystem, but alias.hpp includes
+// boost/dll/config.hpp, which pulls in Boost.Filesystem's headers unless
+// BOOST_DLL_USE_STD_FS is defined. Defining it here keeps a plugin's build free of
+// Boost.Filesystem and of a compile definition on kinelab::sdk; the host defines it itself
+// (PRIVATE) for the Boost.DLL loader it uses.
+#ifndef BOOST_DLL_USE_STD_FS
+#define BOOST_DLL_USE_STD_FS
+#endif
 #include <boost/dll/alias.hpp>
 
 #include "kinelab/abi.hpp"
@@ -64,6 +72,14 @@ struct PluginInfo {
 /// The data delivered to a stage, by input port.
 class KINELAB_SDK_EXPORT Inputs {
  public:
+  /// No values on any port.
+  Inputs();
+  Inputs(const Inputs& other);
+  Inputs(Inputs&& other) noexcept;
+  Inputs& operator=(const Inputs& other);
+  Inputs& operator=(Inputs&& other) noexcept;
+  ~Inputs();
+
   /// Values delivered to `port` (empty when none).
   const std::vector<Data>& port(std::string_view name) const;
   /// The single value of a `one` port; throws Error when absent.
@@ -89,12 +105,21 @@ class KINELAB_SDK_EXPORT Inputs {
   void add(const std::string& port, Data value);
 
  private:
-  std::vector<std::pair<std::string, std::vector<Data>>> ports_;
+  struct Impl;                  // the values by port
+  std::unique_ptr<Impl> impl_;  // pimpl; null while no value was added
 };
 
 /// What a stage gives, by output port.
 class KINELAB_SDK_EXPORT Outputs {
  public:
+  /// Nothing added yet.
+  Outputs();
+  Outputs(const Outputs& other);
+  Outputs(Outputs&& other) noexcept;
+  Outputs& operator=(const Outputs& other);
+  Outputs& operator=(Outputs&& other) noexcept;
+  ~Outputs();
+
   /// Adds a value to output `port` (call several times for a `many` port).
   template <class T> void add(const std::string& port, std::shared_ptr<const T> value) {
     add_data(port, Data(std::move(value)));
@@ -104,10 +129,11 @@ class KINELAB_SDK_EXPORT Outputs {
   }
   void add_data(const std::string& port, Data value);
   /// Everything added, in order.
-  const std::vector<std::pair<std::string, Data>>& items() const { return items_; }
+  const std::vector<std::pair<std::string, Data>>& items() const;
 
  private:
-  std::vector<std::pair<std::string, Data>> items_;
+  struct Impl;                  // the values added, in order
+  std::unique_ptr<Impl> impl_;  // pimpl; null while nothing was added
 };
 
 /// Log levels.

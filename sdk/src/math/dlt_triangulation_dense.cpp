@@ -12,13 +12,14 @@
 // set, inside a `#pragma GCC target` region, and the widest the CPU has is picked at run time.
 //
 // Why it gives the general kernel's bits: the arithmetic is solve_block()'s, operation for
-// operation and in the same order (paper eq. 2's two equations per camera, the 3x3 normal
+// operation and in the same order (the two DLT equations per camera, the 3x3 normal
 // equations, the adjugate solve, the RMS residual), every operation is a correctly rounded
 // IEEE one, and no target here enables FMA, so nothing can be contracted. A point's result
 // depends on that point alone, whatever its lane or block width. Points outside the common
 // case (too few cameras, an unsolvable system, a residual above max_residual_px) go to the
 // general kernel (triangulate_observed) one by one.
 #include "dlt_triangulation_dense.hpp"
+#include "triangulation_kernel.hpp"
 
 #include <immintrin.h>
 
@@ -240,14 +241,10 @@ const KernelChoice& kernel_choice() {
 
 void triangulate_dense(const DenseJob& job, Eigen::Index p0, Eigen::Index p1) { kernel_choice().kernel(job, p0, p1); }
 
-}  // namespace kinelab::dlt::detail
-
-namespace kinelab::dlt {
-
 std::string_view triangulation_kernel() {
-  const auto& choice = detail::kernel_choice();
+  const auto& choice = kernel_choice();
   if (!choice.error.empty()) throw DataError(choice.error);
   return choice.name;
 }
 
-}  // namespace kinelab::dlt
+}  // namespace kinelab::dlt::detail

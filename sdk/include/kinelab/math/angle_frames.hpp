@@ -22,7 +22,7 @@
 #include "kinelab/data/series.hpp"
 #include "kinelab/math/angle_series.hpp"
 #include "kinelab/plugin.hpp"
-#include "kinelab/sdk_export.hpp"
+#include "kinelab/toolkit_export.hpp"
 
 namespace kinelab::math {
 
@@ -30,7 +30,7 @@ namespace kinelab::math {
 /// there but the angle is not: a zero vector, parallel vectors), or no data (a landmark
 /// missing). Undefined and no-data frames both get NaN and flag 2; only the first count as
 /// frames with data.
-class KINELAB_SDK_EXPORT FrameAngle {
+class KINELAB_TOOLKIT_EXPORT FrameAngle {
  public:
   /// The value `angle_rad`, or undefined when it is std::nullopt (as vector_angles.hpp gives them).
   FrameAngle(std::optional<double> angle_rad) : angle_rad_(angle_rad), has_data_(true) {}  // NOLINT: implicit
@@ -60,7 +60,7 @@ struct AngleMessages {
 };
 
 /// Appends `<name>_flag` (flag_column of `status`, described by kFlagDescription) to `set`.
-KINELAB_SDK_EXPORT void append_flag_series(SeriesSet& set, const std::string& name,
+KINELAB_TOOLKIT_EXPORT void append_flag_series(SeriesSet& set, const std::string& name,
                                            const std::vector<SampleStatus>& status);
 
 /// Runs `angle_of(f)` for every row f of `set` (a set on the time base of the points, see
@@ -68,7 +68,7 @@ KINELAB_SDK_EXPORT void append_flag_series(SeriesSet& set, const std::string& na
 /// and `<info.name>_flag` (0 measured, 2 no value). Throws DataError when no frame has the
 /// data or every frame with data is undefined; otherwise logs a warning with
 /// summarize_status when some frame has no value, then the info line.
-KINELAB_SDK_EXPORT void append_angle_series(SeriesSet& set, SeriesInfo info, const AngleMessages& messages,
+KINELAB_TOOLKIT_EXPORT void append_angle_series(SeriesSet& set, SeriesInfo info, const AngleMessages& messages,
                                             Logger& log, const std::function<FrameAngle(Eigen::Index frame)>& angle_of);
 
 }  // namespace kinelab::math
