@@ -38,9 +38,43 @@ DataDescription DataDescription::series_set(std::vector<SeriesInfo> series) {
   return d;
 }
 
+// impl_ is null until something is added (and in a moved-from object): empty.
+struct InputDescriptions::Impl {
+  std::vector<std::pair<std::string, std::vector<DataDescription>>> ports;
+};
+InputDescriptions::InputDescriptions() = default;
+InputDescriptions::InputDescriptions(const InputDescriptions& other)
+    : impl_(other.impl_ ? std::make_unique<Impl>(*other.impl_) : nullptr) {}
+InputDescriptions::InputDescriptions(InputDescriptions&& other) noexcept = default;
+InputDescriptions& InputDescriptions::operator=(const InputDescriptions& other) {
+  if (this != &other) *this = InputDescriptions(other);
+  return *this;
+}
+InputDescriptions& InputDescriptions::operator=(InputDescriptions&& other) noexcept = default;
+InputDescriptions::~InputDescriptions() = default;
+
+struct OutputDescriptions::Impl {
+  std::vector<std::pair<std::string, DataDescription>> items;
+};
+OutputDescriptions::OutputDescriptions() = default;
+OutputDescriptions::OutputDescriptions(const OutputDescriptions& other)
+    : impl_(other.impl_ ? std::make_unique<Impl>(*other.impl_) : nullptr) {}
+OutputDescriptions::OutputDescriptions(OutputDescriptions&& other) noexcept = default;
+OutputDescriptions& OutputDescriptions::operator=(const OutputDescriptions& other) {
+  if (this != &other) *this = OutputDescriptions(other);
+  return *this;
+}
+OutputDescriptions& OutputDescriptions::operator=(OutputDescriptions&& other) noexcept = default;
+OutputDescriptions::~OutputDescriptions() = default;
+const std::vector<std::pair<std::string, DataDescription>>& OutputDescriptions::items() const {
+  static const std::vector<std::pair<std::string, DataDescription>> none;
+  return impl_ ? impl_->items : none;
+}
+
 const std::vector<DataDescription>& InputDescriptions::port(std::string_view name) const {
   static const std::vector<DataDescription> empty;
-  for (const auto& [n, v] : ports_)
+  if (!impl_) return empty;
+  for (const auto& [n, v] : impl_->ports)
     if (n == name) return v;
   return empty;
 }
@@ -72,16 +106,18 @@ std::optional<std::vector<std::string>> InputDescriptions::landmarks(std::string
 }
 
 void InputDescriptions::add(const std::string& port, DataDescription description) {
-  for (auto& [n, v] : ports_)
+  if (!impl_) impl_ = std::make_unique<Impl>();
+  for (auto& [n, v] : impl_->ports)
     if (n == port) {
       v.push_back(std::move(description));
       return;
     }
-  ports_.emplace_back(port, std::vector<DataDescription>{std::move(description)});
+  impl_->ports.emplace_back(port, std::vector<DataDescription>{std::move(description)});
 }
 
 void OutputDescriptions::add(const std::string& port, DataDescription description) {
-  items_.emplace_back(port, std::move(description));
+  if (!impl_) impl_ = std::make_unique<Impl>();
+  impl_->items.emplace_back(port, std::move(description));
 }
 
 OutputDescriptions OutputDescriptions::same_as(const InputDescriptions& inputs, const std::vector<std::string>& ports) {

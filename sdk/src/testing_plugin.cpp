@@ -29,8 +29,16 @@ std::shared_ptr<boost::dll::shared_library> open_library(const std::filesystem::
 
 }  // namespace
 
+struct LoadError::Impl {
+  std::filesystem::path file;
+  std::string reason;
+};
+
 LoadError::LoadError(std::filesystem::path file, std::string reason)
-    : Error(file.string() + ": " + reason), file_(std::move(file)), reason_(std::move(reason)) {}
+    : Error(file.string() + ": " + reason),
+      impl_(std::make_shared<const Impl>(Impl{std::move(file), std::move(reason)})) {}
+const std::filesystem::path& LoadError::file() const noexcept { return impl_->file; }
+const std::string& LoadError::reason() const noexcept { return impl_->reason; }
 LoadError::~LoadError() = default;
 
 PluginUnderTest PluginUnderTest::load(const std::filesystem::path& file_in) {
@@ -63,9 +71,16 @@ PluginUnderTest PluginUnderTest::load(const std::filesystem::path& file_in) {
   return PluginUnderTest(std::shared_ptr<const Plugin>(plugin.release(), [lib](const Plugin* p) { delete p; }));
 }
 
-PluginUnderTest::PluginUnderTest(std::shared_ptr<const Plugin> plugin) : plugin_(std::move(plugin)) {
-  if (!plugin_) throw Error("PluginUnderTest needs a plugin");
+struct PluginUnderTest::Impl {
+  std::shared_ptr<const Plugin> plugin;
+};
+
+PluginUnderTest::PluginUnderTest(std::shared_ptr<const Plugin> plugin) {
+  if (!plugin) throw Error("PluginUnderTest needs a plugin");
+  impl_ = std::make_shared<const Impl>(Impl{std::move(plugin)});
 }
+const Plugin& PluginUnderTest::plugin() const { return *impl_->plugin; }
+const PluginInfo& PluginUnderTest::info() const { return impl_->plugin->info(); }
 
 namespace {
 
@@ -92,11 +107,11 @@ std::unique_ptr<Stage> build_stage(const Plugin& plugin, const Params& params, c
 }  // namespace
 
 Params PluginUnderTest::params(const ParamValues& given, const std::filesystem::path& config_dir) const {
-  return checked_params(plugin_->info(), given, "test", config_dir);
+  return checked_params(info(), given, "test", config_dir);
 }
 
 std::unique_ptr<Stage> PluginUnderTest::create(const ParamValues& given, const StageSetup& setup) const {
-  return build_stage(*plugin_, checked_params(plugin_->info(), given, setup.stage_id, setup.config_dir), setup);
+  return build_stage(plugin(), checked_params(info(), given, setup.stage_id, setup.config_dir), setup);
 }
 
 std::unique_ptr<Stage> PluginUnderTest::create(const ParamValues& given, const BodyModel* model) const {
@@ -105,10 +120,10 @@ std::unique_ptr<Stage> PluginUnderTest::create(const ParamValues& given, const B
 
 StageResult PluginUnderTest::run(const ParamValues& given, const PortData& inputs, TestContext& ctx) const {
   const StageSetup setup{ctx.stage_id(), ctx.config_dir(), ctx.model()};
-  const Params params = checked_params(plugin_->info(), given, setup.stage_id, setup.config_dir);
-  auto stage = build_stage(*plugin_, params, setup);
+  const Params params = checked_params(info(), given, setup.stage_id, setup.config_dir);
+  auto stage = build_stage(plugin(), params, setup);
   // As the host does: the files a stage reads (path params) are inputs no artifact may overwrite.
-  for (const auto& spec : plugin_->info().params) {
+  for (const auto& spec : info().params) {
     if (!params.has(spec.name)) continue;
     if (spec.type == ParamType::path) ctx.add_input_file(params.path(spec.name));
     if (spec.type == ParamType::path_map)

@@ -8,6 +8,7 @@
 /// metric) and fail at the parameter's line before the run. See docs/writing-a-plugin.md,
 /// "Checking parameters against inputs".
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -49,6 +50,12 @@ struct KINELAB_SDK_EXPORT DataDescription {
 /// The descriptions of a stage's inputs, by input port (several values on a `many` port).
 class KINELAB_SDK_EXPORT InputDescriptions {
  public:
+  InputDescriptions();
+  InputDescriptions(const InputDescriptions& other);
+  InputDescriptions(InputDescriptions&& other) noexcept;
+  InputDescriptions& operator=(const InputDescriptions& other);
+  InputDescriptions& operator=(InputDescriptions&& other) noexcept;
+  ~InputDescriptions();
   /// Descriptions of the values that will arrive on `port` (empty when none).
   const std::vector<DataDescription>& port(std::string_view name) const;
   /// Camera names arriving on `port` (each Points2D's camera, each CameraSet's cameras), in
@@ -62,23 +69,31 @@ class KINELAB_SDK_EXPORT InputDescriptions {
   void add(const std::string& port, DataDescription description);
 
  private:
-  std::vector<std::pair<std::string, std::vector<DataDescription>>> ports_;
+  struct Impl;                  // the descriptions by port
+  std::unique_ptr<Impl> impl_;  // pimpl; null while empty
 };
 
 /// The descriptions of a stage's outputs, by output port. An output port the stage does
 /// not describe is "unknown" to the stages downstream.
 class KINELAB_SDK_EXPORT OutputDescriptions {
  public:
+  OutputDescriptions();
+  OutputDescriptions(const OutputDescriptions& other);
+  OutputDescriptions(OutputDescriptions&& other) noexcept;
+  OutputDescriptions& operator=(const OutputDescriptions& other);
+  OutputDescriptions& operator=(OutputDescriptions&& other) noexcept;
+  ~OutputDescriptions();
   /// Describes a value on output `port` (call several times for a `many` port).
   void add(const std::string& port, DataDescription description);
   /// Everything added, in order.
-  const std::vector<std::pair<std::string, DataDescription>>& items() const { return items_; }
+  const std::vector<std::pair<std::string, DataDescription>>& items() const;
   /// For a stage whose outputs keep its inputs' names (a filter): what arrives on each of
   /// `ports` leaves on the output port of the same name.
   static OutputDescriptions same_as(const InputDescriptions& inputs, const std::vector<std::string>& ports);
 
  private:
-  std::vector<std::pair<std::string, DataDescription>> items_;
+  struct Impl;                  // the descriptions in order
+  std::unique_ptr<Impl> impl_;  // pimpl; null while empty
 };
 
 /// Throws ParamError(param, key, ...) when `name` is not one of `known`: "unknown <what>

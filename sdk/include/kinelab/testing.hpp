@@ -63,13 +63,13 @@ class KINELAB_SDK_EXPORT LoadError : public Error {
   LoadError(std::filesystem::path file, std::string reason);
   ~LoadError() override;
   /// The library.
-  const std::filesystem::path& file() const noexcept { return file_; }
+  const std::filesystem::path& file() const noexcept;
   /// The host's one-line reason, e.g. abi_mismatch's "built for kinelab SDK 1.x, ...".
-  const std::string& reason() const noexcept { return reason_; }
+  const std::string& reason() const noexcept;
 
  private:
-  std::filesystem::path file_;
-  std::string reason_;
+  struct Impl;                        // the file and the reason
+  std::shared_ptr<const Impl> impl_;  // pimpl, shared: copying an exception must not throw
 };
 
 /// A StageContext for tests. Artifacts are written atomically (temporary file beside the
@@ -177,9 +177,9 @@ class KINELAB_SDK_EXPORT PluginUnderTest {
   explicit PluginUnderTest(std::shared_ptr<const Plugin> plugin);
 
   /// The plugin.
-  const Plugin& plugin() const { return *plugin_; }
+  const Plugin& plugin() const;
   /// Its declaration.
-  const PluginInfo& info() const { return plugin_->info(); }
+  const PluginInfo& info() const;
 
   /// The Params the host would hand Plugin::create for a stage with `with: given`: the same
   /// checks, default filling and path resolution (against `config_dir`, default the current
@@ -201,7 +201,8 @@ class KINELAB_SDK_EXPORT PluginUnderTest {
   StageResult run(const ParamValues& given, const PortData& inputs, const BodyModel* model = nullptr) const;
 
  private:
-  std::shared_ptr<const Plugin> plugin_;
+  struct Impl;                        // the plugin (whose deleter keeps its library loaded)
+  std::shared_ptr<const Impl> impl_;  // pimpl, shared: the plugin is immutable
 };
 
 }  // namespace kinelab::testing

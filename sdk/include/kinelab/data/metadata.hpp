@@ -4,10 +4,13 @@
 /// value carries as its member `meta` (subject, units, source file, ...).
 
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
+
+#include "kinelab/sdk_export.hpp"
 
 namespace kinelab {
 
@@ -21,49 +24,36 @@ inline constexpr std::string_view units = "units";              ///< units of th
 
 /// Text key -> text value, in the order keys were first set. Small by design (a lookup is
 /// a linear scan): a handful of entries per value, not data.
-class Metadata {
+class KINELAB_SDK_EXPORT Metadata {
  public:
   using Entry = std::pair<std::string, std::string>;
 
+  Metadata();
+  Metadata(const Metadata& other);
+  Metadata(Metadata&& other) noexcept;
+  Metadata& operator=(const Metadata& other);
+  Metadata& operator=(Metadata&& other) noexcept;
+  ~Metadata();
+
   /// Sets `key` to `value` (replacing an earlier value in place, else appending).
-  void set(std::string_view key, std::string value) {
-    for (auto& [k, v] : entries_)
-      if (k == key) {
-        v = std::move(value);
-        return;
-      }
-    entries_.emplace_back(std::string(key), std::move(value));
-  }
+  void set(std::string_view key, std::string value);
   /// True when `key` is set.
   bool has(std::string_view key) const { return find(key) != nullptr; }
   /// The value of `key`, or `fallback` when it is not set.
-  std::string get(std::string_view key, std::string_view fallback = {}) const {
-    const std::string* v = find(key);
-    return v ? *v : std::string(fallback);
-  }
+  std::string get(std::string_view key, std::string_view fallback = {}) const;
   /// The value of `key`, or nullptr.
-  const std::string* find(std::string_view key) const {
-    for (const auto& [k, v] : entries_)
-      if (k == key) return &v;
-    return nullptr;
-  }
+  const std::string* find(std::string_view key) const;
   /// Removes `key`; true when it was set.
-  bool erase(std::string_view key) {
-    for (auto it = entries_.begin(); it != entries_.end(); ++it)
-      if (it->first == key) {
-        entries_.erase(it);
-        return true;
-      }
-    return false;
-  }
+  bool erase(std::string_view key);
   /// Every entry, in order.
-  const std::vector<Entry>& entries() const { return entries_; }
-  std::size_t size() const { return entries_.size(); }
-  bool empty() const { return entries_.empty(); }
-  bool operator==(const Metadata&) const = default;
+  const std::vector<Entry>& entries() const;
+  std::size_t size() const { return entries().size(); }
+  bool empty() const { return entries().empty(); }
+  bool operator==(const Metadata& other) const { return entries() == other.entries(); }
 
  private:
-  std::vector<Entry> entries_;
+  struct Impl;                  // the entries in order
+  std::unique_ptr<Impl> impl_;  // pimpl; null while empty (most values carry little metadata)
 };
 
 }  // namespace kinelab

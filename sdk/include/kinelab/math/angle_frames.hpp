@@ -30,23 +30,24 @@ namespace kinelab::math {
 /// there but the angle is not: a zero vector, parallel vectors), or no data (a landmark
 /// missing). Undefined and no-data frames both get NaN and flag 2; only the first count as
 /// frames with data.
-class KINELAB_TOOLKIT_EXPORT FrameAngle {
- public:
+struct FrameAngle {
   /// The value `angle_rad`, or undefined when it is std::nullopt (as vector_angles.hpp gives them).
-  FrameAngle(std::optional<double> angle_rad) : angle_rad_(angle_rad), has_data_(true) {}  // NOLINT: implicit
+  FrameAngle(std::optional<double> angle_rad) : value_rad(angle_rad) {}  // NOLINT: implicit
   /// A frame without the data the angle needs.
-  static FrameAngle no_data() { return FrameAngle(); }
+  static FrameAngle no_data() {
+    FrameAngle f(std::nullopt);
+    f.data_present = false;
+    return f;
+  }
   /// A frame with data but no angle.
   static FrameAngle undefined() { return FrameAngle(std::nullopt); }
   /// True unless no_data().
-  bool has_data() const { return has_data_; }
+  bool has_data() const { return data_present; }
   /// The angle, when defined.
-  const std::optional<double>& angle_rad() const { return angle_rad_; }
+  const std::optional<double>& angle_rad() const { return value_rad; }
 
- private:
-  FrameAngle() = default;
-  std::optional<double> angle_rad_;
-  bool has_data_ = false;
+  std::optional<double> value_rad;  ///< the angle in radians; nullopt when undefined or no data
+  bool data_present = true;         ///< false for a frame without the data the angle needs
 };
 
 /// The texts of an angle metric's messages (see append_angle_series).
