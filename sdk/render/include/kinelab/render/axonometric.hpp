@@ -46,7 +46,7 @@
 namespace kinelab::render {
 
 /// A viewpoint of the axonometric projection: φ about Y, then −θ about x (eq. 3), radians.
-struct View {
+struct KINELAB_RENDER_EXPORT View {
   double phi_rad = 0.0;    ///< φ: turn about Y (left-right), radians
   double theta_rad = 0.0;  ///< θ: turn about x (up-down), radians; the frame turns by −θ
 

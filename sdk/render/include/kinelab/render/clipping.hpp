@@ -40,7 +40,7 @@ namespace kinelab::render {
 
 /// A closed axis-aligned rectangle, x_min <= x_max and y_min <= y_max (a zero width or
 /// height is allowed: the rectangle is then a segment or a point).
-struct Rect {
+struct KINELAB_RENDER_EXPORT Rect {
   double x_min = 0.0;  ///< left edge
   double y_min = 0.0;  ///< edge of smallest y
   double x_max = 0.0;  ///< right edge
