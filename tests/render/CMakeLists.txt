@@ -5,4 +5,6 @@ kinelab_add_test(render_core_test SOURCES
   axonometric_eigen_test.cpp
   clipping_test.cpp
   clipping_property_test.cpp
+  viewport_test.cpp
+  follow_test.cpp
   LIBRARIES kinelab::render)
