@@ -41,7 +41,7 @@ TEST(AxonometricCrossCheck, Eq3EqualsAngleAxisCompositionOnRandomViews) {
     const kr::View v{phi(rng), theta(rng)};
     const Eigen::Matrix3d reference = viewing_frame(v.phi_rad, v.theta_rad).transpose();
     const kr::Axonometric p(v);
-    ASSERT_LE((p.matrix() - reference).cwiseAbs().maxCoeff(), kAgree)
+    ASSERT_LE((p.matrix - reference).cwiseAbs().maxCoeff(), kAgree)
         << "phi " << v.phi_rad << " theta " << v.theta_rad;
     // And on a point (|p| <= 3√3: the tolerance scales with it).
     const Eigen::Vector3d q(coord(rng), coord(rng), coord(rng));

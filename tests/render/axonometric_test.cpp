@@ -69,7 +69,7 @@ TEST(Axonometric, PaperFig8Phi0ThetaMinus90OnUnitAxes) {
 // (X2, Y2) = (X, Y) with no rounding at all (tolerance 0).
 TEST(Axonometric, ZeroAnglesAreTheIdentityOnXY) {
   const kr::Axonometric p(kr::View{0.0, 0.0});
-  EXPECT_EQ(p.matrix(), Eigen::Matrix3d::Identity());
+  EXPECT_EQ(p.matrix, Eigen::Matrix3d::Identity());
   const Eigen::Vector3d q(1.25, -3.5, 7.0);
   EXPECT_EQ(p.screen(q), Eigen::Vector2d(1.25, -3.5));
   EXPECT_EQ(p.depth(q), 7.0);

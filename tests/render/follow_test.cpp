@@ -32,27 +32,28 @@ TEST(LandmarkFollow, CentresFollowTheLandmarkAndHoldThroughGaps) {
   const kinelab::Points3D p = hurdler();
   const kr::LandmarkFollow follow(p, "hip", 1.5);
   ASSERT_EQ(follow.frames(), 7);
+  ASSERT_EQ(follow.held.size(), 7u);
   // Before the first sighting: the first known position (frame 2).
-  EXPECT_EQ(follow.centre_m(0), p.at(2, 1));
-  EXPECT_EQ(follow.centre_m(1), p.at(2, 1));
-  EXPECT_TRUE(follow.held(0));
-  EXPECT_TRUE(follow.held(1));
+  EXPECT_EQ(follow.centres_m[0], p.at(2, 1));
+  EXPECT_EQ(follow.centres_m[1], p.at(2, 1));
+  EXPECT_TRUE(follow.held[0]);
+  EXPECT_TRUE(follow.held[1]);
   // Present: the landmark itself.
-  EXPECT_EQ(follow.centre_m(2), p.at(2, 1));
-  EXPECT_EQ(follow.centre_m(3), p.at(3, 1));
-  EXPECT_FALSE(follow.held(2));
-  EXPECT_FALSE(follow.held(3));
+  EXPECT_EQ(follow.centres_m[2], p.at(2, 1));
+  EXPECT_EQ(follow.centres_m[3], p.at(3, 1));
+  EXPECT_FALSE(follow.held[2]);
+  EXPECT_FALSE(follow.held[3]);
   // The gap reuses the last known centre (frame 3), not the next one.
-  EXPECT_EQ(follow.centre_m(4), p.at(3, 1));
-  EXPECT_EQ(follow.centre_m(5), p.at(3, 1));
-  EXPECT_TRUE(follow.held(4));
-  EXPECT_TRUE(follow.held(5));
-  EXPECT_EQ(follow.centre_m(6), p.at(6, 1));
-  EXPECT_FALSE(follow.held(6));
+  EXPECT_EQ(follow.centres_m[4], p.at(3, 1));
+  EXPECT_EQ(follow.centres_m[5], p.at(3, 1));
+  EXPECT_TRUE(follow.held[4]);
+  EXPECT_TRUE(follow.held[5]);
+  EXPECT_EQ(follow.centres_m[6], p.at(6, 1));
+  EXPECT_FALSE(follow.held[6]);
   // The width is fixed.
   for (Eigen::Index f = 0; f < 7; ++f) {
     EXPECT_EQ(follow.zoom(f).width_m, 1.5);
-    EXPECT_EQ(follow.zoom(f).centre_m, follow.centre_m(f));
+    EXPECT_EQ(follow.zoom(f).centre_m, follow.centres_m[static_cast<std::size_t>(f)]);
   }
 }
 
@@ -65,7 +66,7 @@ TEST(LandmarkFollow, TheLandmarkStaysAtThePaneCentre) {
                               kr::plane_view(kr::Plane::frontal)}) {
     for (Eigen::Index f = 0; f < follow.frames(); ++f) {
       const kr::Viewport v(view, follow.zoom(f), {640, 480});
-      if (follow.held(f)) continue;
+      if (follow.held[static_cast<std::size_t>(f)]) continue;
       const Eigen::Vector2d px = v.to_pixel(p.at(f, 1));
       EXPECT_NEAR(px.x(), 320.0, 1e-12) << "frame " << f;
       EXPECT_NEAR(px.y(), 240.0, 1e-12) << "frame " << f;
@@ -101,5 +102,6 @@ TEST(LandmarkFollow, RefusesALandmarkNeverSeenAndBadWidths) {
 TEST(LandmarkFollow, FrameOutOfRangeIsRefused) {
   const kr::LandmarkFollow follow(hurdler(), "hip", 1.0);
   EXPECT_THROW((void)follow.zoom(7), std::out_of_range);
-  EXPECT_THROW((void)follow.held(-1), std::out_of_range);
+  EXPECT_THROW((void)follow.zoom(-1), std::out_of_range);
+  EXPECT_EQ(follow.held.size(), 7u);
 }

@@ -149,7 +149,7 @@ TEST(Viewport, NothingDrawsOutsideThePane) {
     const Eigen::Vector3d a(coord(rng), coord(rng), coord(rng)), b(coord(rng), coord(rng), coord(rng));
     const auto s = v.line(a, b);
     const Eigen::Vector2d pa = v.to_pixel(a), pb = v.to_pixel(b);
-    const kr::Rect pane = v.mapping().pane_px();
+    const kr::Rect pane = v.mapping.pane_px();
     const bool inside = kr::region_code(pa, pane) == kr::region::inside && kr::region_code(pb, pane) == kr::region::inside;
     if (!s) {
       ASSERT_FALSE(inside);

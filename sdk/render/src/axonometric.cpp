@@ -85,12 +85,18 @@ Eigen::Matrix3d axonometric_matrix(const View& view) {
   return m;
 }
 
-Axonometric::Axonometric(const View& view) : view_(view) {
+namespace {
+
+const View& finite(const View& view) {
   if (!std::isfinite(view.phi_rad) || !std::isfinite(view.theta_rad))
     throw std::invalid_argument("Axonometric: phi_rad = " + number_text(view.phi_rad) +
                                 " and theta_rad = " + number_text(view.theta_rad) +
                                 " must both be finite");
-  matrix_ = axonometric_matrix(view);
+  return view;
 }
+
+}  // namespace
+
+Axonometric::Axonometric(const View& v) : view(finite(v)), matrix(axonometric_matrix(v)) {}
 
 }  // namespace kinelab::render

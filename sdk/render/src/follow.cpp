@@ -10,10 +10,10 @@
 
 namespace kinelab::render {
 
-LandmarkFollow::LandmarkFollow(const Points3D& points, std::string_view landmark, double width_m)
-    : width_m_(width_m) {
-  if (!(std::isfinite(width_m) && width_m > 0.0))
-    throw std::invalid_argument("LandmarkFollow: width_m = " + number_text(width_m) +
+LandmarkFollow::LandmarkFollow(const Points3D& points, std::string_view landmark, double width)
+    : width_m(width) {
+  if (!(std::isfinite(width) && width > 0.0))
+    throw std::invalid_argument("LandmarkFollow: width_m = " + number_text(width) +
                                 " must be positive and finite");
   const std::optional<Eigen::Index> l = points.landmark_index(landmark);
   if (!l)
@@ -29,30 +29,22 @@ LandmarkFollow::LandmarkFollow(const Points3D& points, std::string_view landmark
     throw std::invalid_argument("LandmarkFollow: landmark '" + std::string(landmark) + "' is missing in all " +
                                 std::to_string(n) + " frames; there is nothing to follow");
 
-  centres_m_.reserve(static_cast<std::size_t>(n));
-  held_.reserve(static_cast<std::size_t>(n));
+  centres_m.reserve(static_cast<std::size_t>(n));
+  held.reserve(static_cast<std::size_t>(n));
   Eigen::Vector3d last = points.at(first, *l);  // before the first sighting: the first one
   for (Eigen::Index f = 0; f < n; ++f) {
     const bool seen = present(f);
     if (seen) last = points.at(f, *l);
-    centres_m_.push_back(last);
-    held_.push_back(!seen);
+    centres_m.push_back(last);
+    held.push_back(!seen);
   }
 }
 
-Eigen::Index LandmarkFollow::checked(Eigen::Index f) const {
+Zoom LandmarkFollow::zoom(Eigen::Index f) const {
   if (f < 0 || f >= frames())
     throw std::out_of_range("LandmarkFollow: frame " + std::to_string(f) + " is outside 0.." +
                             std::to_string(frames() - 1));
-  return f;
+  return Zoom{centres_m[static_cast<std::size_t>(f)], width_m};
 }
-
-Zoom LandmarkFollow::zoom(Eigen::Index f) const { return Zoom{centre_m(f), width_m_}; }
-
-Eigen::Vector3d LandmarkFollow::centre_m(Eigen::Index f) const {
-  return centres_m_[static_cast<std::size_t>(checked(f))];
-}
-
-bool LandmarkFollow::held(Eigen::Index f) const { return held_[static_cast<std::size_t>(checked(f))]; }
 
 }  // namespace kinelab::render

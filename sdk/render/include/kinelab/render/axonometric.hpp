@@ -78,30 +78,24 @@ KINELAB_RENDER_EXPORT Eigen::Matrix3d rotation_about_x(double theta_rad);
 /// rotation_about_x(θ) · rotation_about_y(φ) to rounding).
 KINELAB_RENDER_EXPORT Eigen::Matrix3d axonometric_matrix(const View& view);
 
-/// The projection of one view, with eq. 3's matrix computed once for many points.
-class KINELAB_RENDER_EXPORT Axonometric {
- public:
+/// The projection of one view, with eq. 3's matrix computed once for many points. A plain
+/// value: its two members are the whole of it (no private layout); set them through the
+/// constructor, which keeps `matrix` equal to eq. 3 of `view`.
+struct KINELAB_RENDER_EXPORT Axonometric {
   /// Throws std::invalid_argument when φ or θ is not finite.
   explicit Axonometric(const View& view);
 
-  /// The view this projection was made for.
-  const View& view() const { return view_; }
-  /// Eq. 3's matrix.
-  const Eigen::Matrix3d& matrix() const { return matrix_; }
-  /// (X2, Y2, Z2) of a lab point, in the point's unit (metres in kinelab).
-  Eigen::Vector3d rotate(const Eigen::Vector3d& xyz_m) const { return matrix_ * xyz_m; }
-  /// Screen coordinates (X2, Y2) of a lab point: X2 right, Y2 up, metres.
-  Eigen::Vector2d screen(const Eigen::Vector3d& xyz_m) const {
-    return matrix_.topRows<2>() * xyz_m;
-  }
-  /// Depth Z2 of a lab point, metres: larger is nearer the viewer (see the file comment).
-  double depth(const Eigen::Vector3d& xyz_m) const { return matrix_.row(2).dot(xyz_m); }
-  /// The unit vector from the scene towards the viewer, in the lab frame (eq. 3's third row).
-  Eigen::Vector3d towards_viewer() const { return matrix_.row(2).transpose(); }
+  View view;               ///< the view this projection was made for
+  Eigen::Matrix3d matrix;  ///< eq. 3's matrix of `view`: lab (X, Y, Z) -> (X2, Y2, Z2)
 
- private:
-  View view_;
-  Eigen::Matrix3d matrix_;
+  /// (X2, Y2, Z2) of a lab point, in the point's unit (metres in kinelab).
+  Eigen::Vector3d rotate(const Eigen::Vector3d& xyz_m) const { return matrix * xyz_m; }
+  /// Screen coordinates (X2, Y2) of a lab point: X2 right, Y2 up, metres.
+  Eigen::Vector2d screen(const Eigen::Vector3d& xyz_m) const { return matrix.topRows<2>() * xyz_m; }
+  /// Depth Z2 of a lab point, metres: larger is nearer the viewer (see the file comment).
+  double depth(const Eigen::Vector3d& xyz_m) const { return matrix.row(2).dot(xyz_m); }
+  /// The unit vector from the scene towards the viewer, in the lab frame (eq. 3's third row).
+  Eigen::Vector3d towards_viewer() const { return matrix.row(2).transpose(); }
 };
 
 }  // namespace kinelab::render

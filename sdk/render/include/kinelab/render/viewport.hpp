@@ -47,57 +47,46 @@ struct Zoom {
 };
 
 /// Projected coordinates (X2, Y2, metres) -> a pane's pixels (y down), for a window given by
-/// its centre and width in screen metres.
-class KINELAB_RENDER_EXPORT PaneMapping {
- public:
+/// its centre and width in screen metres. A plain value (no private layout): the constructor
+/// checks the members; change them only through it.
+struct KINELAB_RENDER_EXPORT PaneMapping {
   /// Throws std::invalid_argument when the centre is not finite, width_m is not positive
   /// and finite, or the pane is not at least 1 × 1 pixel.
   PaneMapping(const Eigen::Vector2d& centre_screen_m, double width_m, PaneSize pane);
+
+  Eigen::Vector2d centre_screen_m;  ///< (X2, Y2) at the pane's centre, metres
+  double width_m;                   ///< visible width, metres
+  PaneSize pane;                    ///< the pane's size, pixels
 
   /// Pixel coordinates of a projected point (X2, Y2), metres.
   Eigen::Vector2d to_pixel(const Eigen::Vector2d& screen_m) const;
   /// Projected point (X2, Y2), metres, at pixel coordinates `pixel` (the inverse).
   Eigen::Vector2d to_screen(const Eigen::Vector2d& pixel) const;
-  /// Pixels per metre, the same across and up and down.
-  double px_per_m() const { return px_per_m_; }
-  /// Visible width, metres.
-  double width_m() const { return width_m_; }
+  /// Pixels per metre, the same across and up and down: width_px / width_m.
+  double px_per_m() const;
   /// Visible height, metres: width_m · height_px / width_px.
   double height_m() const;
   /// The visible region of the projected plane, metres (y up).
   Rect window_m() const;
   /// The pane, pixels: [0, width_px] × [0, height_px].
   Rect pane_px() const;
-  /// The pane's size.
-  PaneSize pane() const { return pane_; }
-
- private:
-  Eigen::Vector2d centre_screen_m_;
-  double width_m_;
-  PaneSize pane_;
-  double px_per_m_;
 };
 
-/// One view drawn in one pane: projection (eq. 3), zoom and clipping together.
-class KINELAB_RENDER_EXPORT Viewport {
- public:
+/// One view drawn in one pane: projection (eq. 3), zoom and clipping together. A plain value
+/// of its two parts.
+struct KINELAB_RENDER_EXPORT Viewport {
   /// The pane's centre is the projection of zoom.centre_m. Throws std::invalid_argument for
   /// a view with non-finite angles or a zoom or pane PaneMapping refuses.
   Viewport(const View& view, const Zoom& zoom, PaneSize pane);
+
+  Axonometric projection;  ///< the view's projection
+  PaneMapping mapping;     ///< projected coordinates -> the pane's pixels
 
   /// Pixel coordinates of a lab point (NaN for a NaN point: a missing landmark).
   Eigen::Vector2d to_pixel(const Eigen::Vector3d& xyz_m) const;
   /// The segment between two lab points, in pixels, clipped to the pane; nothing when no
   /// part of it is in the pane or an end is missing (NaN).
   std::optional<Segment2> line(const Eigen::Vector3d& a_m, const Eigen::Vector3d& b_m) const;
-  /// The projection.
-  const Axonometric& projection() const { return projection_; }
-  /// The mapping from projected coordinates to pixels.
-  const PaneMapping& mapping() const { return mapping_; }
-
- private:
-  Axonometric projection_;
-  PaneMapping mapping_;
 };
 
 }  // namespace kinelab::render
