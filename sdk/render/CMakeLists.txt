@@ -4,9 +4,7 @@
 # (a centre and a width, or a landmark to follow) and the mapping to a pane's pixels.
 # Tested without a display (tests/render). Links the SDK core PUBLIC for Points3D.
 #
-# No install or export rules here on purpose: the lead adds kinelab_render to the package's
-# install(TARGETS ... EXPORT kinelabTargets) and its headers to the installed include tree
-# when this branch is merged (see the report of the render-core branch).
+# Installed and exported with the SDK package (find_package(kinelab) gives kinelab::render).
 include(GenerateExportHeader)
 
 # The SDK's version rule (kinelab/abi.hpp): while the major is 0 every minor is breaking, so
@@ -41,3 +39,9 @@ target_link_libraries(kinelab_render PUBLIC kinelab::sdk Eigen3::Eigen)
 if(TARGET kinelab_warnings)
   target_link_libraries(kinelab_render PRIVATE $<BUILD_INTERFACE:kinelab_warnings>)
 endif()
+
+install(TARGETS kinelab_render EXPORT kinelabTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/ ${CMAKE_CURRENT_BINARY_DIR}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -19,7 +19,11 @@ using kinelab::test::host::header_surface_findings;
 
 std::vector<fs::path> public_headers() {
   std::vector<fs::path> out;
-  for (const auto& root : {kinelab::test::source_dir() / "sdk" / "include", kinelab::test::binary_dir() / "sdk" / "include"})
+  // The core and toolkit (sdk/include) and the render library (sdk/render/include), as
+  // written and as generated in the build tree.
+  for (const auto& root : {kinelab::test::source_dir() / "sdk" / "include", kinelab::test::binary_dir() / "sdk" / "include",
+                           kinelab::test::source_dir() / "sdk" / "render" / "include",
+                           kinelab::test::binary_dir() / "sdk" / "render" / "include"})
     if (fs::exists(root))
       for (const auto& e : fs::recursive_directory_iterator(root))
         if (e.is_regular_file() && e.path().extension() == ".hpp") out.push_back(e.path());
@@ -33,12 +37,15 @@ TEST(PublicHeaders, ExposeNoAllocatorKernelSwitchOrPrivateLayout) {
   // The core, data/, math/, io/ and the three generated headers: far more than 30.
   ASSERT_GT(headers.size(), 30u);
   bool saw_generated = false;
+  bool saw_render = false;
   std::vector<std::string> all;
   for (const auto& h : headers) {
     saw_generated = saw_generated || h.filename() == "toolkit_export.hpp";
+    saw_render = saw_render || h.filename() == "axonometric.hpp";
     for (auto& f : header_surface_findings(h.string(), kinelab::test::read_file(h))) all.push_back(std::move(f));
   }
   EXPECT_TRUE(saw_generated) << "the generated headers (build tree sdk/include) were not scanned";
+  EXPECT_TRUE(saw_render) << "the render library's headers (sdk/render/include) were not scanned";
   EXPECT_EQ(all, std::vector<std::string>{});
 }
 
