@@ -21,3 +21,6 @@ _kinelab_docs_collect_targets(${PROJECT_SOURCE_DIR}/plugins _kinelab_stock_plugi
 if(_kinelab_stock_plugins)
   add_dependencies(docs_plugins_reference_test ${_kinelab_stock_plugins})
 endif()
+
+# The contract pages name every data kind, StageContext method and fixed plane.
+kinelab_add_test(docs_contract_test SOURCES docs_contract_test.cpp LIBRARIES kinelab::render TIMEOUT 60)
