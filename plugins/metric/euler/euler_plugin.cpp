@@ -96,8 +96,8 @@ class EulerStage final : public kinelab::Stage {
   // The landmarks of `segment` and `adjacent` must be in the input points.
   kinelab::OutputDescriptions describe(const kinelab::InputDescriptions& inputs) const override {
     const auto known = inputs.landmarks("points");
-    for (const auto& [pair, param] : {std::pair{&c_.segment, "segment"}, std::pair{&c_.adjacent, "adjacent"}})
-      for (const auto* l : {&pair->from, &pair->to}) kinelab::require_known_name("landmark", *l, known, param);
+    km::require_known_pair(c_.segment, "segment", known);
+    km::require_known_pair(c_.adjacent, "adjacent", known);
     return {};
   }
 

@@ -51,9 +51,9 @@ class PlaneAngleStage final : public kinelab::Stage {
   // The landmarks of `segment` must be in the input points.
   kinelab::OutputDescriptions describe(const kinelab::InputDescriptions& inputs) const override {
     const auto known = inputs.landmarks("points");
-    for (const auto* l : {&segment_.from, &segment_.to}) kinelab::require_known_name("landmark", *l, known, "segment");
+    km::require_known_pair(segment_, "segment", known);
     kinelab::OutputDescriptions out;
-    out.add("series", kinelab::DataDescription::series_set({{name_, "deg", ""}, {name_ + "_flag", "1", ""}}));
+    out.add("series", km::angle_series_description(name_));
     return out;
   }
 

@@ -40,10 +40,10 @@ class RelativeAngleStage final : public kinelab::Stage {
   // The landmarks of `a` and `b` must be in the input points.
   kinelab::OutputDescriptions describe(const kinelab::InputDescriptions& inputs) const override {
     const auto known = inputs.landmarks("points");
-    for (const auto& [pair, param] : {std::pair{&a_, "a"}, std::pair{&b_, "b"}})
-      for (const auto* l : {&pair->from, &pair->to}) kinelab::require_known_name("landmark", *l, known, param);
+    km::require_known_pair(a_, "a", known);
+    km::require_known_pair(b_, "b", known);
     kinelab::OutputDescriptions out;
-    out.add("series", kinelab::DataDescription::series_set({{name_, "deg", ""}, {name_ + "_flag", "1", ""}}));
+    out.add("series", km::angle_series_description(name_));
     return out;
   }
 

@@ -44,4 +44,8 @@ void append_angle_series(SeriesSet& set, SeriesInfo info, const AngleMessages& m
   append_flag_series(set, name, status);
 }
 
+DataDescription angle_series_description(const std::string& name) {
+  return DataDescription::series_set({{name, "deg", ""}, {name + "_flag", "1", ""}});
+}
+
 }  // namespace kinelab::math

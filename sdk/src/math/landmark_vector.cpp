@@ -86,4 +86,9 @@ Eigen::Vector3d pair_vector(const Points3D& points, Eigen::Index from, Eigen::In
   return points.at(f, to) - points.at(f, from);
 }
 
+void require_known_pair(const LandmarkPair& pair, const std::string& param,
+                        const std::optional<std::vector<std::string>>& known) {
+  for (const auto* landmark : {&pair.from, &pair.to}) require_known_name("landmark", *landmark, known, param);
+}
+
 }  // namespace kinelab::math

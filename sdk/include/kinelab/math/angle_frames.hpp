@@ -20,6 +20,7 @@
 #include <Eigen/Core>
 
 #include "kinelab/data/series.hpp"
+#include "kinelab/description.hpp"
 #include "kinelab/math/angle_series.hpp"
 #include "kinelab/plugin.hpp"
 #include "kinelab/toolkit_export.hpp"
@@ -71,5 +72,9 @@ KINELAB_TOOLKIT_EXPORT void append_flag_series(SeriesSet& set, const std::string
 /// summarize_status when some frame has no value, then the info line.
 KINELAB_TOOLKIT_EXPORT void append_angle_series(SeriesSet& set, SeriesInfo info, const AngleMessages& messages,
                                             Logger& log, const std::function<FrameAngle(Eigen::Index frame)>& angle_of);
+
+/// For Stage::describe(): the series append_angle_series gives, `name` in degrees and its
+/// `name_flag` (unit "1").
+KINELAB_TOOLKIT_EXPORT DataDescription angle_series_description(const std::string& name);
 
 }  // namespace kinelab::math

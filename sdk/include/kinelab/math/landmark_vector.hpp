@@ -5,12 +5,14 @@
 /// segment name stands for the pair [proximal, distal], i.e. the vector from its proximal
 /// to its distal landmark.
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "kinelab/data/body_model.hpp"
+#include "kinelab/description.hpp"
 #include "kinelab/data/points3d.hpp"
 #include "kinelab/toolkit_export.hpp"
 #include "kinelab/value.hpp"
@@ -44,5 +46,11 @@ KINELAB_TOOLKIT_EXPORT std::vector<Eigen::Index> landmark_columns(const Points3D
 /// either landmark is missing in that frame.
 KINELAB_TOOLKIT_EXPORT Eigen::Vector3d pair_vector(const Points3D& points, Eigen::Index from, Eigen::Index to,
                                                Eigen::Index f);
+
+/// For Stage::describe(): both landmarks of `pair` (parameter `param`) must be in `known`
+/// (the input points' landmarks, nullopt when upstream cannot tell); throws the standard
+/// ParamError with a did-you-mean otherwise (see require_known_name).
+KINELAB_TOOLKIT_EXPORT void require_known_pair(const LandmarkPair& pair, const std::string& param,
+                                               const std::optional<std::vector<std::string>>& known);
 
 }  // namespace kinelab::math
