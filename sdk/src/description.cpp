@@ -105,6 +105,18 @@ std::optional<std::vector<std::string>> InputDescriptions::landmarks(std::string
   return out;
 }
 
+std::optional<std::vector<std::string>> InputDescriptions::series_names(std::string_view name) const {
+  const auto& values = port(name);
+  if (values.empty()) return std::nullopt;
+  std::vector<std::string> out;
+  for (const auto& d : values) {
+    if (!d.series) return std::nullopt;
+    for (const auto& s : *d.series)
+      if (std::find(out.begin(), out.end(), s.name) == out.end()) out.push_back(s.name);
+  }
+  return out;
+}
+
 void InputDescriptions::add(const std::string& port, DataDescription description) {
   if (!impl_) impl_ = std::make_unique<Impl>();
   for (auto& [n, v] : impl_->ports)
@@ -134,9 +146,10 @@ void require_known_name(std::string_view what, const std::string& name,
   std::string list;
   for (const auto& k : *known) list += (list.empty() ? "" : ", ") + k;
   const std::string w(what);
+  const std::string ws = w.ends_with('s') ? w : w + "s";  // "cameras", but "series"
   throw ParamError(param, key,
                    "unknown " + w + " '" + name + "'" + did_you_mean(name, *known) +
-                       (known->empty() ? "; the inputs have no " + w + "s" : "; the inputs have " + w + "s: " + list));
+                       (known->empty() ? "; the inputs have no " + ws : "; the inputs have " + ws + ": " + list));
 }
 
 void require_known_keys(std::string_view what, const std::vector<std::string>& keys,

@@ -188,6 +188,18 @@ TEST(ValidateDescriptions, LandmarkTyposInMetricsWithAndWithoutAModel) {
   }
 }
 
+TEST(ValidateDescriptions, SeriesNameTypoInAFilterOfAMetricsSeries) {
+  // The knee angle's series names (knee, knee_flag) come from relative_angle's describe();
+  // filter.butterworth checks its series_names against them.
+  const auto config = hurdling(true, "  - {id: knee, use: metric.relative_angle, inputs: [filter], "
+                                     "with: {a: [left_knee, left_hip], b: [left_knee, left_ankle], name: knee}}\n"
+                                     "  - {id: smooth, use: filter.butterworth, inputs: [knee], "
+                                     "with: {cutoff_hz: 6, series_names: [kne]}}\n");
+  expect_validate_error(config, at(config, 22, "series_names") +
+                                    ": error: parameter 'series_names' of stage 'smooth' (filter.butterworth): unknown "
+                                    "series 'kne' (did you mean 'knee'?); the inputs have series: knee, knee_flag");
+}
+
 TEST(ValidateDescriptions, CamerasFromADltdvHeaderAndADeepLabCutStage) {
   // input.dltdv without `cameras` names the cameras of its header cam1, cam2 (the file has
   // two); input.deeplabcut's camera is its `camera`.

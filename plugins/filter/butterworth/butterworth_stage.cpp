@@ -2,6 +2,8 @@
 // fixed cutoff or one chosen per landmark / series by Winter's residual analysis.
 #include "butterworth_stage.hpp"
 
+#include <kinelab/description.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -189,6 +191,12 @@ kinelab::Outputs ButterworthStage::run(const kinelab::Inputs& inputs, kinelab::S
                        [&](std::ostream& os) { write_cutoff_csv(os, choices); });
   }
   return outputs;
+}
+
+kinelab::OutputDescriptions ButterworthStage::describe(const kinelab::InputDescriptions& inputs) const {
+  const auto known = inputs.series_names("series");
+  for (const auto& name : settings_.series_names) kinelab::require_known_name("series", name, known, "series_names");
+  return kinelab::OutputDescriptions::same_as(inputs, {"points", "series"});
 }
 
 }  // namespace kinelab_filter

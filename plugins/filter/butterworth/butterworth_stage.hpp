@@ -25,10 +25,9 @@ class ButterworthStage final : public kinelab::Stage {
  public:
   explicit ButterworthStage(ButterworthSettings settings) : settings_(settings) {}
   kinelab::Outputs run(const kinelab::Inputs& inputs, kinelab::StageContext& ctx) override;
-  /// The filtered data keeps its landmarks and series names.
-  kinelab::OutputDescriptions describe(const kinelab::InputDescriptions& inputs) const override {
-    return kinelab::OutputDescriptions::same_as(inputs, {"points", "series"});
-  }
+  /// `series_names` must name series of the input; the filtered data keeps its landmarks
+  /// and series names.
+  kinelab::OutputDescriptions describe(const kinelab::InputDescriptions& inputs) const override;
 
  private:
   ButterworthSettings settings_;

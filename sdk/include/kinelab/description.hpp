@@ -65,6 +65,9 @@ class KINELAB_SDK_EXPORT InputDescriptions {
   /// must have them all, so this is their intersection), nullopt when a value is unknown
   /// or nothing arrives.
   std::optional<std::vector<std::string>> landmarks(std::string_view port) const;
+  /// Series names arriving on `port` (of every SeriesSet there, in order, without repeats),
+  /// nullopt when a value there is unknown or nothing arrives.
+  std::optional<std::vector<std::string>> series_names(std::string_view port) const;
   /// Used by the host.
   void add(const std::string& port, DataDescription description);
 
