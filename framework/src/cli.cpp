@@ -318,6 +318,15 @@ int cmd_run(const Args& a) {
     return kExitUsage;
   }
   const auto started = utc_now();
+  // Before the first file of this run: the folder's run.json (a previous run's "ok") is
+  // replaced by a record that says this run is in progress, so a run killed half-way never
+  // leaves new files beside a record that says "ok".
+  try {
+    write_file_atomically(out->dir() / "run.json", running_record_json(*pipeline, started, ::getpid()));
+  } catch (const std::exception& e) {
+    std::cerr << "kinelab: error: cannot mark " << out->dir().string() << " as in progress: " << e.what() << "\n";
+    return kExitUsage;
+  }
   for (const auto& stale : out->stale_temp_files_removed())
     log->info("removed {}, a temporary file an interrupted run left", stale.string());
   log->info("running {} ({} stages) into {}", pipeline->config.file.string(), pipeline->stages.size(), out->dir().string());

@@ -94,10 +94,14 @@ HashingFileBuf::pos_type HashingFileBuf::seekpos(pos_type pos, std::ios_base::op
 bool HashingFileBuf::close() {
   if (fd_ < 0) return false;
   const bool flushed = flush_buffer();
+  // The bytes reach the disk before the file counts as written (it is renamed into place next).
+  int synced = -1;
+  do synced = ::fsync(fd_);
+  while (synced != 0 && errno == EINTR);
   const bool closed = ::close(fd_) == 0;
   fd_ = -1;
   setp(nullptr, nullptr);
-  if (!flushed || !closed) failed_ = true;
+  if (!flushed || synced != 0 || !closed) failed_ = true;
   if (!failed_ && !seeked_) digest_ = hash_.hex();
   return !failed_;
 }

@@ -12,6 +12,7 @@
 
 #include <kinelab/error.hpp>
 
+#include "kinelab/host/durable_file.hpp"
 #include "kinelab/host/hashing_file_buf.hpp"
 #include "kinelab/host/pending_temp_files.hpp"
 #include "kinelab/host/sha256.hpp"
@@ -40,6 +41,8 @@ bool owner_is_gone(long pid) {
   return pid > 0 && pid != ::getpid() && ::kill(static_cast<pid_t>(pid), 0) == -1 && errno == ESRCH;
 }
 
+// Renames the finished (already flushed) `temp` to `target` and flushes the folder, so the
+// new name is on disk before the file counts as written.
 void commit(const std::filesystem::path& temp, const std::filesystem::path& target) {
   std::error_code ec;
   std::filesystem::rename(temp, target, ec);
@@ -47,6 +50,7 @@ void commit(const std::filesystem::path& temp, const std::filesystem::path& targ
     std::filesystem::remove(temp, ec);
     throw Error("cannot move the finished file into place at " + target.string() + ": " + ec.message());
   }
+  sync_folder(target.parent_path());
 }
 
 }  // namespace
@@ -63,6 +67,13 @@ void write_file_atomically(const std::filesystem::path& file, const std::string&
       std::filesystem::remove(temp, ec);
       throw Error("cannot write " + file.string());
     }
+  }
+  try {
+    sync_file(temp);
+  } catch (...) {
+    std::error_code ec;
+    std::filesystem::remove(temp, ec);
+    throw;
   }
   commit(temp, file);
 }
@@ -122,7 +133,11 @@ std::filesystem::path OutputFolder::write(const std::string& relative_name, cons
 std::filesystem::path OutputFolder::write_file(const std::string& relative_name, const std::string& stage,
                                                const std::string& description,
                                                const std::function<void(const std::filesystem::path&)>& writer) {
-  const auto target = write_temp_then_commit(relative_name, writer);
+  // The writer filled the file by its path: flush it to disk before it is renamed.
+  const auto target = write_temp_then_commit(relative_name, [&](const std::filesystem::path& temp) {
+    writer(temp);
+    if (std::filesystem::is_regular_file(temp)) sync_file(temp);
+  });
   return record(target, stage, description, sha256_file(target));
 }
 

@@ -48,6 +48,41 @@ void write_value(JsonWriter& j, const Value& v) {
 
 }  // namespace
 
+namespace {
+
+void write_config(JsonWriter& j, const ValidatedPipeline& pipeline) {
+  j.key("config");
+  j.begin_object();
+  j.key("file");
+  j.value(pipeline.config.file.string());
+  j.key("name");
+  j.value(pipeline.config.name);
+  j.key("sha256");
+  j.value(sha256_hex(pipeline.config.text));
+  j.end_object();
+}
+
+}  // namespace
+
+std::string running_record_json(const ValidatedPipeline& pipeline, const std::string& started_utc, long pid) {
+  JsonWriter j;
+  j.begin_object();
+  j.key("kinelab_version");
+  j.value(host_version());
+  j.key("started_utc");
+  j.value(started_utc);
+  j.key("status");
+  j.value("running");
+  j.key("pid");
+  j.value(static_cast<std::int64_t>(pid));
+  j.key("note");
+  j.value("a run into this folder started and has not finished (or was killed); the files here are not a complete "
+          "run until this record says \"ok\"");
+  write_config(j, pipeline);
+  j.end_object();
+  return j.str();
+}
+
 std::string run_record_json(const ValidatedPipeline& pipeline, const RunResult& result, const OutputFolder& out,
                             const std::string& started_utc) {
   JsonWriter j;
@@ -70,15 +105,7 @@ std::string run_record_json(const ValidatedPipeline& pipeline, const RunResult& 
   }
   j.key("duration_s");
   j.value(result.duration_s);
-  j.key("config");
-  j.begin_object();
-  j.key("file");
-  j.value(pipeline.config.file.string());
-  j.key("name");
-  j.value(pipeline.config.name);
-  j.key("sha256");
-  j.value(sha256_hex(pipeline.config.text));
-  j.end_object();
+  write_config(j, pipeline);
   if (pipeline.config.model) {
     j.key("model");
     j.begin_object();

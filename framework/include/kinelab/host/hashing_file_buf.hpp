@@ -29,7 +29,8 @@ class HashingFileBuf final : public std::streambuf {
 
   /// True when the file was created.
   bool is_open() const { return fd_ >= 0; }
-  /// Writes what is buffered and closes the file; false when a write or the close failed.
+  /// Writes what is buffered, flushes the file to disk (fsync) and closes it; false when a
+  /// write, the fsync or the close failed.
   bool close();
   /// Lower-case hex SHA-256 of everything written, once closed without error and without
   /// a seek; otherwise nothing.

@@ -1,7 +1,8 @@
 #pragma once
 /// \file
 /// The run's output folder: every file is written atomically (temporary file in the same
-/// folder, then rename), names cannot leave the folder, and inputs are never overwritten.
+/// folder, fsync, then rename and fsync of the folder: a finished file is on disk before it
+/// counts as written), names cannot leave the folder, and inputs are never overwritten.
 
 #include <cstdint>
 #include <filesystem>
@@ -64,7 +65,8 @@ class OutputFolder {
   std::vector<ArtifactRecord> artifacts_;
 };
 
-/// Writes `text` to `file` atomically (temporary file beside it, flush, rename).
+/// Writes `text` to `file` atomically and durably (temporary file beside it, fsync, rename,
+/// fsync of the folder).
 void write_file_atomically(const std::filesystem::path& file, const std::string& text);
 
 }  // namespace kinelab::host

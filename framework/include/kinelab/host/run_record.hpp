@@ -16,6 +16,11 @@ const char* host_version();
 std::string run_record_json(const ValidatedPipeline& pipeline, const RunResult& result, const OutputFolder& out,
                             const std::string& started_utc);
 
+/// The JSON text of the run.json a run writes before its first file: "status": "running",
+/// the start time, the process id and the config. It replaces the record of a run that was
+/// in the folder before, so a run killed half-way never leaves a folder whose run.json
+/// says "ok" beside files that are not that run's.
+std::string running_record_json(const ValidatedPipeline& pipeline, const std::string& started_utc, long pid);
 /// Current UTC time as "2026-12-13T05:17:59Z".
 std::string utc_now();
 
