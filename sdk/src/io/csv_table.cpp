@@ -16,6 +16,7 @@
 
 #include "file_view.hpp"
 #include "kinelab/error.hpp"
+#include "kinelab/utf8_text.hpp"
 
 namespace kinelab::io {
 namespace {
@@ -100,11 +101,25 @@ std::string read_text_cell(const char*& p, const char* end, char delimiter, cons
   return std::string(trim(std::string_view(begin, static_cast<std::size_t>(p - begin))));
 }
 
+/// Refuses a name (header or text cell) that is not UTF-8 or holds control characters:
+/// such bytes would go on into outputs, messages and run.json.
+void check_text(const std::string& cell, const std::string& where, const std::string& what) {
+  const bool utf8 = first_invalid_utf8(cell) == std::string_view::npos;
+  const bool control = std::any_of(cell.begin(), cell.end(), [](char c) {
+    const auto u = static_cast<unsigned char>(c);
+    return u < 0x20 || u == 0x7F;
+  });
+  if (utf8 && !control) return;
+  throw DataError(where + ": " + what + (utf8 ? " has a control character" : " is not UTF-8 text") + " ('" +
+                  printable_text(cell) + "'); save the file as UTF-8 text (Excel: 'CSV UTF-8')");
+}
+
 std::vector<std::string> split_header(const Line& line, char delimiter, const std::string& where) {
   std::vector<std::string> cells;
   const char* p = line.begin;
   for (;;) {
     cells.push_back(read_text_cell(p, line.end, delimiter, where));
+    check_text(cells.back(), where, "column " + std::to_string(cells.size()));
     if (p >= line.end) break;
     ++p;  // delimiter
   }
@@ -169,7 +184,7 @@ std::string line_prefix(const std::string& source, std::size_t line) {
 std::string cell_excerpt(const char* begin, const char* end, char delimiter) {
   const char* stop = begin;
   while (stop < end && *stop != delimiter && stop - begin < 40) ++stop;
-  return std::string(begin, stop);
+  return printable_text(std::string_view(begin, static_cast<std::size_t>(stop - begin)));
 }
 
 /// Parses the numeric cells of one data line into `out` (`columns` values). Text columns
@@ -195,6 +210,7 @@ void parse_row(const Line& line, std::size_t columns, char delimiter, const std:
     }
     if (next_text < text_cols.size() && text_cols[next_text] == col) {
       text.push_back(read_text_cell(p, end, delimiter, line_prefix(source, line_number)));
+      check_text(text.back(), line_prefix(source, line_number), column_name(col));
       out[col] = kNaN;
       ++next_text;
     } else {
@@ -363,6 +379,11 @@ CsvTable parse_csv(std::string_view text, std::string source, const CsvReadOptio
     table.headers.push_back(split_header(line, options.delimiter, line_prefix(table.source, number)));
   }
   table.columns = table.headers.empty() ? 0 : table.headers.back().size();
+  // A European spreadsheet's export: ';' between cells (and often ',' as the decimal mark).
+  if (options.delimiter == ',' && table.columns == 1 && table.headers.back()[0].find(';') != std::string::npos)
+    throw DataError(table.source + ":" + std::to_string(number) +
+                    ": the header is separated by ';', not ','; kinelab reads comma-separated files with '.' "
+                    "as the decimal mark (export as 'CSV (comma delimited)' with '.' decimals)");
   for (std::size_t h = 0; h + 1 < table.headers.size(); ++h)
     if (table.headers[h].size() != table.columns)
       throw DataError(table.source + ": header row " + std::to_string(h + 1) + " has " +
