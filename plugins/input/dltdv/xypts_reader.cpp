@@ -63,6 +63,13 @@ XyptsLayout parse_xypts_header(const kinelab::io::CsvTable& table) {
   }
   const std::size_t tracks = layout.tracks.size();
   const auto cams = static_cast<std::size_t>(layout.cameras);
+  // A complete file has exactly tracks × cameras × 2 columns. Far more slots than columns
+  // (a camera number such as cam999999) is refused before the layout is sized by it; up to
+  // twice as many are mapped, so that a missing or doubled column is named below.
+  if (cams > names.size() || tracks * cams > names.size())
+    throw DataError(at + ": " + std::to_string(names.size()) + " columns for " + std::to_string(tracks) +
+                    " points and " + std::to_string(cams) + " cameras (the highest camera number); every point "
+                    "needs an X and a Y column for every camera, numbered cam1, cam2, ...");
   constexpr std::size_t kUnset = static_cast<std::size_t>(-1);
   layout.columns.assign(tracks * cams * 2, kUnset);
   for (std::size_t c = 0; c < parsed.size(); ++c) {
