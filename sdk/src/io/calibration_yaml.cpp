@@ -142,6 +142,13 @@ int integer_value(std::string_view s, const std::string& source, const Line& lin
   return static_cast<int>(v);
 }
 
+/// A size or a count: a whole number from 0 (0: unknown) up.
+int count_value(std::string_view s, const std::string& source, const Line& line, std::string_view key) {
+  const int v = integer_value(s, source, line, key);
+  if (v < 0) fail(source, line.number, "'" + std::string(key) + "' must be 0 or more, got '" + std::string(s) + "'");
+  return v;
+}
+
 std::string string_value(std::string_view s, const std::string& source, const Line& line) {
   if (s.empty()) fail(source, line.number, "empty value");
   if (s.front() == '"') {
@@ -221,15 +228,15 @@ void set_camera_key(CameraEntry& e, std::string_view key, std::string_view value
     if (!c.lens.allFinite()) fail(source, line.number, "'lens' has a non-finite term");
     e.has_lens = true;
   } else if (key == "image_width_px") {
-    c.image_width_px = integer_value(value, source, line, key);
+    c.image_width_px = count_value(value, source, line, key);
   } else if (key == "image_height_px") {
-    c.image_height_px = integer_value(value, source, line, key);
+    c.image_height_px = count_value(value, source, line, key);
   } else if (key == "rms_residual_px") {
     c.rms_residual_px = number_value(value, source, line, key);
   } else if (key == "condition_number") {
     c.condition_number = number_value(value, source, line, key);
   } else if (key == "points_used") {
-    c.points_used = integer_value(value, source, line, key);
+    c.points_used = count_value(value, source, line, key);
   } else {
     fail(source, line.number,
          "unknown camera key '" + std::string(key) +
