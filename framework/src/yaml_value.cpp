@@ -1,6 +1,8 @@
 #include "kinelab/host/yaml_value.hpp"
 
+#include <algorithm>
 #include <charconv>
+#include <cstdio>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -8,6 +10,8 @@
 #include <sstream>
 
 #include <yaml-cpp/yaml.h>
+
+#include <kinelab/utf8_text.hpp>
 
 namespace kinelab::host {
 namespace {
@@ -86,6 +90,16 @@ Value convert(const YAML::Node& node, const std::filesystem::path& file) {
 }  // namespace
 
 Value parse_yaml(const std::string& text, const std::filesystem::path& file) {
+  // YAML is Unicode text; yaml-cpp passes other bytes on into names and messages.
+  if (const std::size_t bad = first_invalid_utf8(text); bad != std::string::npos) {
+    const std::size_t line_start = text.rfind('\n', bad == 0 ? 0 : bad - 1);
+    const std::size_t column = line_start == std::string::npos || bad == 0 ? bad + 1 : bad - line_start;
+    const auto line = static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(bad), '\n'));
+    char byte[8];
+    std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned char>(text[bad]));
+    throw ConfigError({file, line + 1, static_cast<int>(column), {}},
+                      std::string("the file is not UTF-8 text (byte ") + byte + "); save it as UTF-8");
+  }
   YAML::Node root;
   try {
     root = YAML::Load(text);
