@@ -57,6 +57,17 @@ CalibrationOutcome calibrate_and_report(const ControlPoints& control, const std:
   const auto n_points = static_cast<Eigen::Index>(control.names.size());
   std::vector<std::vector<Eigen::Index>> used(cameras.size());
   std::vector<Eigen::VectorXd> residuals(cameras.size());
+  // Coplanar control points are the control-point file's fault, whatever a view shows: say
+  // so against that file (a view that shows only a coplanar part is its image points' fault).
+  if (n_points >= (parameters == 16 ? 8 : 6)) {
+    dlt::DltOptions options;
+    options.parameters = parameters;
+    try {
+      dlt::check_not_coplanar(control.xyz_m, options);
+    } catch (const DataError& e) {
+      throw DataError(control.source + ": " + e.what());
+    }
+  }
   for (std::size_t c = 0; c < cameras.size(); ++c) {
     try {
       dlt::DltFit fit = calibrate_camera(control, cameras[c], parameters, std::nullopt, &used[c]);

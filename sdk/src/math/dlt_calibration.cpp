@@ -81,22 +81,6 @@ void check_count(Eigen::Index n, const DltOptions& options) {
                   " unknowns); digitise more control points in this view");
 }
 
-void check_not_coplanar(const Eigen::Matrix3Xd& object, const DltOptions& options) {
-  const Eigen::Matrix3Xd centred = object.colwise() - object.rowwise().mean();
-  Eigen::JacobiSVD<Eigen::Matrix3Xd> svd(centred);
-  const Eigen::Vector3d s = svd.singularValues();
-  if (s[0] > 0.0 && s[2] >= options.min_thickness_ratio * s[0]) return;
-  const double ratio = s[0] > 0.0 ? s[2] / s[0] : 0.0;
-  throw DataError(detail::camera_prefix(options) + "the " + std::to_string(object.cols()) +
-                  " control points are coplanar: their spread off the best-fit plane is " + number_text(100.0 * ratio) +
-                  " % of their extent (singular values of the centred points " + number_text(s[0]) + ", " +
-                  number_text(s[1]) + ", " + number_text(s[2]) + "; at least " +
-                  number_text(100.0 * options.min_thickness_ratio) + " % is needed). The " +
-                  std::to_string(options.parameters) +
-                  "-parameter DLT needs control points spread in depth: add points off that plane, e.g. a "
-                  "second level of the calibration frame");
-}
-
 /// Solves the normalised homogeneous system and returns the de-normalised projection matrix
 /// (scaled so P(2,3) = 1) and σ₁/σ₁₁.
 Eigen::Matrix<double, 3, 4> solve_linear(const Eigen::Matrix3Xd& object, const Eigen::Matrix2Xd& image_px,
@@ -139,6 +123,22 @@ Eigen::Matrix<double, 3, 4> solve_linear(const Eigen::Matrix3Xd& object, const E
 }
 
 }  // namespace
+
+void check_not_coplanar(const Eigen::Matrix3Xd& object, const DltOptions& options) {
+  const Eigen::Matrix3Xd centred = object.colwise() - object.rowwise().mean();
+  Eigen::JacobiSVD<Eigen::Matrix3Xd> svd(centred);
+  const Eigen::Vector3d s = svd.singularValues();
+  if (s[0] > 0.0 && s[2] >= options.min_thickness_ratio * s[0]) return;
+  const double ratio = s[0] > 0.0 ? s[2] / s[0] : 0.0;
+  throw DataError(detail::camera_prefix(options) + "the " + std::to_string(object.cols()) +
+                  " control points are coplanar: their spread off the best-fit plane is " + number_text(100.0 * ratio) +
+                  " % of their extent (singular values of the centred points " + number_text(s[0]) + ", " +
+                  number_text(s[1]) + ", " + number_text(s[2]) + "; at least " +
+                  number_text(100.0 * options.min_thickness_ratio) + " % is needed). The " +
+                  std::to_string(options.parameters) +
+                  "-parameter DLT needs control points spread in depth: add points off that plane, e.g. a "
+                  "second level of the calibration frame");
+}
 
 DltFit calibrate_dlt(const Eigen::Matrix3Xd& object, const Eigen::Matrix2Xd& image_px, const DltOptions& options) {
   if (options.parameters != 11 && options.parameters != 16)

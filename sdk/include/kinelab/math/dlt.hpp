@@ -115,6 +115,12 @@ struct DltFit {
 KINELAB_TOOLKIT_EXPORT DltFit calibrate_dlt(const Eigen::Matrix3Xd& object, const Eigen::Matrix2Xd& image_px,
                                         const DltOptions& options = {});
 
+/// Throws DataError (naming options.camera when it is set) when the control points `object`
+/// (3 × N) are coplanar: the smallest singular value of the centred points is below
+/// options.min_thickness_ratio of the largest. calibrate_dlt makes this check on the points
+/// of one view; a caller checks the whole set with it to blame the control-point file.
+KINELAB_TOOLKIT_EXPORT void check_not_coplanar(const Eigen::Matrix3Xd& object, const DltOptions& options = {});
+
 // ---------------------------------------------------------------- projection
 
 /// The 3x4 projection matrix [L1 L2 L3 L4; L5 L6 L7 L8; L9 L10 L11 1].
