@@ -1,0 +1,6 @@
+kinelab_calibration: 1
+units: m
+pixel_origin: top-left
+cameras:
+  - name: left
+    parameters: 11

@@ -1,0 +1,5 @@
+# bad-input case deeplabcut_no_coords (tests/bad_inputs/cases.tsv)
+kinelab: 1
+name: bad_deeplabcut_no_coords
+stages:
+  - {id: dlc, use: input.deeplabcut, with: {file: ../deeplabcut/no_coords.csv, camera: front, fps: 120, min_likelihood: 0.5}}

@@ -1,0 +1,5 @@
+# bad-input case dlt_coefs_nan_cell (tests/bad_inputs/cases.tsv)
+kinelab: 1
+name: bad_dlt_coefs_nan_cell
+stages:
+  - {id: cal, use: input.calibration, with: {file: ../dlt_coefs/nan_cell.csv}}

@@ -1,0 +1,5 @@
+# bad-input case points2d_truncated_mid_row (tests/bad_inputs/cases.tsv)
+kinelab: 1
+name: bad_points2d_truncated_mid_row
+stages:
+  - {id: left, use: input.points2d, with: {file: ../points2d/truncated_mid_row.csv, camera: left, fps: 100}}

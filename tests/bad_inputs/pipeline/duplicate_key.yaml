@@ -1,0 +1,4 @@
+kinelab: 1
+name: p
+name: q
+stages: []

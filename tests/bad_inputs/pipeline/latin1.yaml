@@ -1,0 +1,5 @@
+kinelab: 1
+name: p
+description: "café"
+stages:
+  - {id: points, use: input.points3d, with: {file: ../points3d/bom_crlf.csv}}

@@ -1,0 +1,4 @@
+kinelab: 1
+name: p
+stages:
+  - {id: points, use: input.poi
