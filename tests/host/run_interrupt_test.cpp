@@ -1,4 +1,4 @@
-// Stopping a run: SIGINT/SIGTERM during a long stage (fixture.slow) ends the run with exit
+// Stopping a run (and run.json "running" while a run is in progress): SIGINT/SIGTERM during a long stage (fixture.slow) ends the run with exit
 // status 130, no temporary file in the output folder, run.json "interrupted" naming the
 // stage; a second SIGINT ends at once without a temporary file; temporary files an abrupt
 // end left are swept by the next run. The signals are sent once the stage has logged that it
@@ -189,6 +189,35 @@ TEST(HostRunInterruptSweep, StaleTempFilesOfDeadRunsAreRemovedOthersKept) {
   const std::string log = read_file(dir / "out/run.log");
   EXPECT_NE(log.find("removed .points.csv.tmp-" + d + "-0, a temporary file an interrupted run left"), std::string::npos)
       << log;
+}
+
+}  // namespace
+
+namespace {
+
+// While a run is writing into a folder that holds a complete run, run.json says "running"
+// (with the run's pid), not the old "ok": a folder never looks complete unless it is.
+TEST(HostRunInProgress, RunJsonSaysRunningWhileARunIsInTheFolder) {
+  TempDir dir;
+  write_file(dir / "ok.yaml",
+             "kinelab: 1\nname: ok\nstages:\n  - {id: src, use: fixture.points3d}\n"
+             "  - {id: csv, use: fixture.exporter, inputs: [src], with: {what: points}}\n");
+  const auto first = th::cli({"run", (dir / "ok.yaml").string(), "--out", (dir / "out").string()},
+                             th::plugin_env({th::fixture_dir("good")}));
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  ASSERT_EQ(th::flatten_json_file(dir / "out/run.json").at("status"), "ok");
+
+  write_file(dir / "p.yaml", kPipeline);
+  Background run({"run", (dir / "p.yaml").string(), "--out", (dir / "out").string()}, dir.path());
+  ASSERT_TRUE(run.wait_for("slow stage started")) << run.err();
+  const auto rec = th::flatten_json_file(dir / "out/run.json");
+  EXPECT_EQ(rec.at("status"), "running");
+  EXPECT_GT(std::stol(rec.at("pid")), 0);
+  EXPECT_EQ(rec.at("config.name"), "slow");
+  EXPECT_EQ(rec.count("artifacts"), 0u);
+  run.signal(SIGINT);
+  EXPECT_EQ(run.wait_exit(), 130) << run.err();
+  EXPECT_EQ(th::flatten_json_file(dir / "out/run.json").at("status"), "interrupted");
 }
 
 }  // namespace
