@@ -1,8 +1,9 @@
-// Stopping a run (and run.json "running" while a run is in progress): SIGINT/SIGTERM during a long stage (fixture.slow) ends the run with exit
+// Stopping a run: SIGINT/SIGTERM during a long stage (fixture.slow) ends the run with exit
 // status 130, no temporary file in the output folder, run.json "interrupted" naming the
 // stage; a second SIGINT ends at once without a temporary file; temporary files an abrupt
 // end left are swept by the next run. The signals are sent once the stage has logged that it
-// started (its line on stderr), not after a fixed sleep.
+// started (its line on stderr), not after a fixed sleep. While a run is in progress its
+// folder's run.json says "running".
 #include <gtest/gtest.h>
 
 #include <fcntl.h>
