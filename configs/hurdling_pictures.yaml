@@ -1,0 +1,82 @@
+# The stock hurdling analysis (configs/hurdling.yaml, copied stage for stage: a config cannot
+# include another; tests/render/render_stick_pipeline_test.cpp checks the copy stays equal)
+# plus the paper's stick pictures (Yamada et al. 1987): Fig. 8's two views of the whole
+# clearance and Fig. 10's zoom around takeoff. Run it under an X server: `xvfb-run -a kinelab
+# run configs/hurdling_pictures.yaml`.
+# The sample capture (data/hurdling/README.md): the takeoff leg is the LEFT leg.
+kinelab: 1
+name: hurdling_pictures
+description: The stock hurdling analysis plus the paper's stick pictures (Figs 8 and 10)
+model: models/hurdler.yaml
+stages:
+  - id: left
+    use: input.points2d
+    with: {file: ../data/hurdling/left.csv, camera: left, fps: 100}
+  - id: right
+    use: input.points2d
+    with: {file: ../data/hurdling/right.csv, camera: right, fps: 60}
+
+  - id: calib
+    use: calibrate.dlt
+    with:
+      control_points: ../data/hurdling/control_points.csv
+      image_points: {left: ../data/hurdling/left_control.csv, right: ../data/hurdling/right_control.csv}
+      units: m
+
+  # The sync event is in frame 12 of the left camera and frame 7 of the right one.
+  - id: sync
+    use: sync.spline
+    inputs: [left, right]
+    with: {sync_frames: {left: 12, right: 7}, rate: 100, max_gap: 5}
+
+  - id: recon
+    use: reconstruct.dlt
+    inputs: [sync, calib]
+
+  - id: filter
+    use: filter.butterworth
+    inputs: [recon]
+    with: {order: 4, cutoff_hz: 10}
+
+  # Paper Fig. 11: the angle between thigh and shank at the knee (straight leg ~180 deg).
+  - id: knee
+    use: metric.relative_angle
+    inputs: [filter]
+    with: {a: [left_knee, left_hip], b: [left_knee, left_ankle], name: knee_angle}
+
+  # Paper Fig. 12: the takeoff thigh's Euler angles (X-Y-x), frame from thigh and shank.
+  - id: thigh
+    use: metric.euler
+    inputs: [filter]
+    with: {segment: left_thigh, adjacent: left_shank, name: thigh}
+
+  - id: contacts
+    use: events.detect
+    inputs: [filter]
+    with: {landmark: left_toe, height_threshold_m: 0.05}
+
+  - id: export
+    use: export.csv
+    inputs: [filter, knee, thigh, contacts]
+
+  # Paper Fig. 8, left: the stick pictures every 1/12 s seen from phi 45, theta -45.
+  - id: fig8_oblique
+    use: render.stick
+    inputs: {points: filter, events: contacts}
+    with: {phi_deg: 45, theta_deg: -45, trajectory: [left_toe], file: stick_fig8_oblique.png, svg: true,
+           title: "Hurdle clearance, sample capture: stick pictures, φ = 45°, θ = −45° (paper Fig. 8)"}
+
+  # Paper Fig. 8, right: phi 0, theta -90 (the transverse plane, +Z up).
+  - id: fig8_top
+    use: render.stick
+    inputs: {points: filter, events: contacts}
+    with: {phi_deg: 0, theta_deg: -90, file: stick_fig8_top.png,
+           title: "Hurdle clearance, sample capture: stick pictures, φ = 0°, θ = −90° (paper Fig. 8)"}
+
+  # Paper Fig. 10: zoomed around takeoff of the left (takeoff) leg, every frame of 1/25 s.
+  - id: fig10_takeoff
+    use: render.stick
+    inputs: {points: filter, events: contacts}
+    with: {plane: sagittal, from: takeoff-0.2, to: takeoff+0.2, interval_s: 0.04, follow: left_hip,
+           zoom_width_m: 3.4, trajectory: [left_toe, left_ankle], file: stick_fig10_takeoff.png,
+           title: "Takeoff, sample capture: sagittal plane, zoomed on the left hip (paper Fig. 10)"}

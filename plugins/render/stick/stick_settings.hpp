@@ -1,0 +1,53 @@
+#pragma once
+// The parameters of render.stick: their one declaration and the checked settings a stage
+// draws with.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include <kinelab/data/body_model.hpp>
+#include <kinelab/params.hpp>
+#include <kinelab/render/axonometric.hpp>
+
+namespace kinelab_stick {
+
+/// A `from`/`to` bound: a time in seconds, or an event name with an optional offset in
+/// seconds ("takeoff", "takeoff-0.2", "touchdown+0.1"); unset means the trial's end.
+struct TimeBound {
+  std::optional<double> time_s;  ///< a time, s
+  std::string event;             ///< an event name (when time_s is unset and this is not empty)
+  double offset_s = 0.0;         ///< added to the event's time, s
+  bool set() const { return time_s.has_value() || !event.empty(); }
+  /// "1.25 s", "takeoff-0.2 s" or "start"/"end" (`fallback`) for messages and titles.
+  std::string text(const std::string& fallback) const;
+};
+
+/// Everything render.stick draws with, checked.
+struct StickSettings {
+  kinelab::render::View view;     ///< the viewpoint (phi/theta or a plane)
+  std::string view_label;         ///< e.g. "phi 45°, theta -45°" or "sagittal plane"
+  double interval_s = 1.0 / 12;   ///< time between drawn frames, s
+  TimeBound from, to;             ///< the drawn time window
+  std::optional<Eigen::Vector3d> zoom_centre_m;  ///< fixed zoom centre, lab metres
+  std::string follow;             ///< landmark the zoom centres on (empty: none)
+  std::optional<double> zoom_width_m;  ///< visible width, m (unset: fit the figure)
+  std::vector<std::string> trajectory;  ///< landmarks whose paths are drawn
+  int width_px = 1600, height_px = 900;  ///< image size
+  std::string file = "stick.png";  ///< the PNG's artifact name
+  bool svg = false;                ///< also write <file stem>.svg (vector)
+  std::string title;               ///< empty: trial and view
+};
+
+/// An interval for people: "1/12 s" when it is 1/n s, else its shortest text ("0.04 s").
+std::string interval_text(double interval_s);
+
+/// The declaration of every parameter (PluginInfo::params).
+std::vector<kinelab::ParamSpec> stick_param_specs();
+
+/// Checks what the declaration cannot express and builds the settings. Throws
+/// kinelab::ParamError naming the parameter (landmarks against `model`, with did-you-mean).
+StickSettings parse_stick_settings(const kinelab::Params& params, const kinelab::BodyModel& model);
+
+}  // namespace kinelab_stick

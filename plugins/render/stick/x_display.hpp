@@ -1,0 +1,12 @@
+#pragma once
+// Whether an X server can be opened: Debian's VTK renders only through X (no OSMesa, no
+// EGL) and aborts the process without one, so render.stick checks first.
+#include <string>
+
+namespace kinelab_stick {
+
+/// Throws kinelab::DataError naming what to do (run under xvfb-run) when no X server can be
+/// opened on $DISPLAY.
+void require_x_server(const std::string& plugin_name);
+
+}  // namespace kinelab_stick
