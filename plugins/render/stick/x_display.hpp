@@ -6,7 +6,8 @@
 namespace kinelab_stick {
 
 /// Throws kinelab::DataError naming what to do (run under xvfb-run) when no X server can be
-/// opened on $DISPLAY.
+/// opened on $DISPLAY. The first success keeps one connection open for the life of the
+/// process, so the server does not reset between two stages' windows (see the .cpp).
 void require_x_server(const std::string& plugin_name);
 
 }  // namespace kinelab_stick
