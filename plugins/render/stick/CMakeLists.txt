@@ -6,7 +6,7 @@ find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel RenderingCore Re
   IOExportGL2PS IOImage)
 find_package(X11 REQUIRED)
 kinelab_add_plugin(render_stick
-  SOURCES stick_plugin.cpp stick_settings.cpp stick_sampling.cpp stick_figure.cpp
+  SOURCES stick_plugin.cpp stick_settings.cpp canvas_layout.cpp stick_sampling.cpp stick_figure.cpp
           stick_canvas.cpp x_display.cpp
   LIBRARIES kinelab::render kinelab::toolkit ${VTK_LIBRARIES} X11::X11)
 vtk_module_autoinit(TARGETS render_stick MODULES ${VTK_LIBRARIES})
