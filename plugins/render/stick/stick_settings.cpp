@@ -143,7 +143,8 @@ StickSettings parse_stick_settings(const kinelab::Params& params, const kinelab:
     throw ParamError("file", "the picture is a PNG: the name must end in .png, got '" + s.file + "'");
   s.svg = params.boolean("svg");
   s.title = params.string("title");
-  if (model.links.empty()) throw ParamError("plane", "body model '" + model.name + "' has no stick links to draw");
+  if (model.links.empty())
+    throw kinelab::Error("render.stick draws the body model's stick links, and model '" + model.name + "' has none (links:)");
   return s;
 }
 
