@@ -128,6 +128,25 @@ TEST_F(RenderStick, NothingIsDrawnOutsideThePaneWhenZoomedTight) {
   EXPECT_EQ(not_white, 0) << "pixels drawn just outside the pane";
 }
 
+// The figure lands where the projection says: zoomed on the left knee at 0.25 s (legs apart,
+// the right knee 0.3 m ahead), the pane's centre pixel is the left side's blue, within 2 px.
+TEST_F(RenderStick, TheLandmarkLandsAtItsProjectedPixel) {
+  const Eigen::Index f = 25;  // 0.25 s at 100 Hz
+  const Eigen::Vector3d knee = points_.at(f, *points_.landmark_index("left_knee"));
+  TestContext ctx(dir_.path());
+  run({{"plane", "sagittal"}, {"from", 0.25}, {"to", 0.25}, {"zoom_width_m", 1.0}, {"size", size(800, 450)},
+       {"zoom_centre", Value(Value::List{Value(knee.x()), Value(knee.y()), Value(knee.z())})}},
+      ctx);
+  const st::Image image = st::read_png(dir_ / "stick.png");
+  const auto l = kinelab_stick::canvas_layout(800, 450);
+  const int cx = l.left + l.pane().width_px / 2, cy = l.top + l.pane().height_px / 2;
+  EXPECT_GT(st::count(image, blue, cx - 2, cy - 2, cx + 3, cy + 3), 0) << "no left-side line at the knee's pixel";
+  EXPECT_EQ(st::count(image, red, cx - 2, cy - 2, cx + 3, cy + 3), 0);
+  // The right knee, 0.3 m ahead at 1 m across 800 - margins px: red there.
+  const int rx = cx + static_cast<int>(std::lround(0.3 * l.pane().width_px / 1.0));
+  EXPECT_GT(st::count(image, red, rx - 2, cy - 2, rx + 3, cy + 3), 0) << "no right-side line at the right knee's pixel";
+}
+
 TEST_F(RenderStick, FromAndToAsEventsWithOffsets) {
   auto events = std::make_shared<kinelab::EventList>();
   events->events = {{"touchdown", 0.4, ""}, {"takeoff", 1.0, ""}};
