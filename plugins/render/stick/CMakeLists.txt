@@ -4,11 +4,10 @@
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel RenderingCore RenderingOpenGL2
   RenderingFreeType RenderingContext2D RenderingContextOpenGL2 RenderingGL2PSOpenGL2
   IOExportGL2PS IOImage)
-find_package(X11 REQUIRED)
 kinelab_add_plugin(render_stick
   SOURCES stick_plugin.cpp stick_settings.cpp canvas_layout.cpp stick_sampling.cpp stick_figure.cpp
-          stick_canvas.cpp x_display.cpp
-  LIBRARIES kinelab::render kinelab::toolkit ${VTK_LIBRARIES} X11::X11)
+          stick_canvas.cpp
+  LIBRARIES kinelab_render_draw kinelab::render kinelab::toolkit ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS render_stick MODULES ${VTK_LIBRARIES})
 # vtk_module_autoinit registers VTK's object factories when the library loads; they are
 # destroyed at process exit. A host or tool that unloads the plugin first (the manifest

@@ -24,8 +24,7 @@ struct CanvasText {
 void draw_stick_picture(const StickFigure& figure, const CanvasLayout& layout, const CanvasText& text,
                         const std::filesystem::path& png_path, const std::filesystem::path& svg_path);
 
-/// The colours, "#rrggbb": a side's, and trajectory k's.
-const char* side_colour(Side side);
-const char* trajectory_colour(std::size_t k);
+using kinelab_draw::side_colour;
+using kinelab_draw::trajectory_colour;
 
 }  // namespace kinelab_stick

@@ -11,28 +11,17 @@
 #include <kinelab/data/points3d.hpp>
 #include <kinelab/render/viewport.hpp>
 
+#include "axis_ticks.hpp"
+#include "body_lines.hpp"
 #include "stick_sampling.hpp"
 #include "stick_settings.hpp"
 
 namespace kinelab_stick {
 
-/// Which side of the body a link is on (from the model's landmark names left_*/right_).
-enum class Side { invalid = 0, left, right, centre };
-
-/// left when both ends are left_*, right when both are right_*, else centre.
-Side side_of(const kinelab::StickLink& link);
-
-/// One clipped line of a link in one frame.
-struct FigureLine {
-  kinelab::render::Segment2 px;  ///< pane pixels, inside the pane
-  Side side = Side::invalid;     ///< its body side
-};
-
-/// An axis tick: where (pixels along the axis: x from the left, y from the top) and its label.
-struct Tick {
-  double px = 0.0;
-  std::string label;
-};
+using kinelab_draw::FigureLine;
+using kinelab_draw::Side;
+using kinelab_draw::side_of;
+using kinelab_draw::Tick;
 
 /// The picture's geometry.
 struct StickFigure {

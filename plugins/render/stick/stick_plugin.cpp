@@ -47,7 +47,7 @@ class StickStage final : public kinelab::Stage {
                         time_text(sampling.from_s) + " to " + time_text(sampling.to_s) + " s (" +
                         s_.from.text("start") + " to " + s_.to.text("end") + ")",
                     s_.trajectory};
-    require_x_server(plugin_name);  // before VTK opens a window: without X it aborts the process
+    kinelab_draw::require_x_server(plugin_name);  // before VTK opens a window: without X it aborts the process
     const std::string what = std::to_string(figure.frames_drawn) + " frames, " + s_.view_label + ", " +
                              time_text(sampling.from_s) + ".." + time_text(sampling.to_s) + " s every " +
                              interval_text(s_.interval_s);

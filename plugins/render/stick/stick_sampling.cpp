@@ -9,28 +9,6 @@
 
 namespace kinelab_stick {
 
-namespace {
-
-double resolve(const TimeBound& bound, const char* param, double fallback_s, const kinelab::EventList* events) {
-  if (bound.time_s) return *bound.time_s;
-  if (bound.event.empty()) return fallback_s;
-  if (!events)
-    throw kinelab::DataError(std::string(param) + ": '" + bound.event + "' is an event name, but no events input is "
-                             "connected: give `inputs: {points: <stage>, events: <events stage>}` or a time in s");
-  std::vector<std::string> names;
-  for (const auto& e : events->events) {
-    if (e.name == bound.event) return e.time_s + bound.offset_s;
-    if (std::find(names.begin(), names.end(), e.name) == names.end()) names.push_back(e.name);
-  }
-  std::string known;
-  for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
-  throw kinelab::DataError(std::string(param) + ": no event '" + bound.event + "'" +
-                           kinelab::did_you_mean(bound.event, names) + "; the events input has: " +
-                           (known.empty() ? "none" : known));
-}
-
-}  // namespace
-
 Sampling sample_frames(const kinelab::Points3D& points, const kinelab::EventList* events,
                        const StickSettings& settings, kinelab::Logger& log) {
   using kinelab::time_text;
@@ -38,8 +16,8 @@ Sampling sample_frames(const kinelab::Points3D& points, const kinelab::EventList
   if (!(points.fps > 0)) throw kinelab::DataError("the points have no frame rate (fps " + time_text(points.fps) + ")");
   const double first_s = points.time_s(0), last_s = points.time_s(points.frames() - 1);
   Sampling s;
-  s.from_s = resolve(settings.from, "from", first_s, events);
-  s.to_s = resolve(settings.to, "to", last_s, events);
+  s.from_s = kinelab_draw::resolve_time_bound(settings.from, "from", first_s, events);
+  s.to_s = kinelab_draw::resolve_time_bound(settings.to, "to", last_s, events);
   if (s.from_s > s.to_s)
     throw kinelab::DataError("from (" + settings.from.text("start") + " = " + time_text(s.from_s) + " s) is after to (" +
                              settings.to.text("end") + " = " + time_text(s.to_s) + " s)");

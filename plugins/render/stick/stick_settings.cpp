@@ -1,8 +1,6 @@
 #include "stick_settings.hpp"
 
-#include <charconv>
 #include <cmath>
-#include <system_error>
 
 #include <kinelab/error.hpp>
 #include <kinelab/number_text.hpp>
@@ -17,34 +15,6 @@ using kinelab::Value;
 
 namespace {
 
-// "takeoff", "takeoff-0.2", "touchdown+0.15": the event and its offset. A name that itself
-// ends in "-<number>" is read as name and offset; event names of the stock plugins do not.
-TimeBound parse_event_bound(const std::string& text) {
-  TimeBound b;
-  b.event = text;
-  const auto sign = text.find_last_of("+-");
-  if (sign == std::string::npos || sign == 0) return b;
-  double offset = 0.0;
-  const char* first = text.data() + sign + 1;
-  const char* last = text.data() + text.size();
-  const auto r = std::from_chars(first, last, offset);
-  if (r.ec != std::errc() || r.ptr != last || first == last) return b;
-  b.event = text.substr(0, sign);
-  b.offset_s = text[sign] == '-' ? -offset : offset;
-  return b;
-}
-
-TimeBound parse_bound(const kinelab::Params& params, const std::string& name) {
-  if (!params.has(name)) return {};
-  const Value& v = params.value(name);
-  if (v.is_number()) {
-    if (!std::isfinite(v.as_number())) throw ParamError(name, "the time must be a finite number of seconds");
-    return TimeBound{v.as_number(), "", 0.0};
-  }
-  if (v.is_string() && !v.as_string().empty()) return parse_event_bound(v.as_string());
-  throw ParamError(name, "expected a time in seconds (e.g. 0.5) or an event name (e.g. takeoff, takeoff-0.2)");
-}
-
 void require_landmark(const kinelab::BodyModel& model, const std::string& name, const std::string& param) {
   if (model.has_landmark(name)) return;
   throw ParamError(param, "landmark '" + name + "' is not in body model '" + model.name + "'" +
@@ -52,13 +22,6 @@ void require_landmark(const kinelab::BodyModel& model, const std::string& name, 
 }
 
 }  // namespace
-
-std::string TimeBound::text(const std::string& fallback) const {
-  if (time_s) return kinelab::number_text(*time_s) + " s";
-  if (event.empty()) return fallback;
-  if (offset_s == 0.0) return event;
-  return event + (offset_s > 0 ? "+" : "") + kinelab::number_text(offset_s) + " s";
-}
 
 std::string interval_text(double interval_s) {
   const double n = std::round(1.0 / interval_s);
@@ -101,6 +64,7 @@ StickSettings parse_stick_settings(const kinelab::Params& params, const kinelab:
   StickSettings s;
   if (params.has("plane")) {
     const auto plane = kinelab::render::plane_from_name(params.string("plane"));
+    s.plane = plane;
     s.view = kinelab::render::plane_view(*plane);  // the choice was checked by the host
     s.view_label = params.string("plane") + " plane";
   } else {
@@ -109,8 +73,8 @@ StickSettings parse_stick_settings(const kinelab::Params& params, const kinelab:
     s.view_label = "φ = " + kinelab::number_text(phi) + "°, θ = " + kinelab::number_text(theta) + "°";
   }
   s.interval_s = params.number("interval_s");
-  s.from = parse_bound(params, "from");
-  s.to = parse_bound(params, "to");
+  s.from = kinelab_draw::parse_time_bound(params, "from");
+  s.to = kinelab_draw::parse_time_bound(params, "to");
   if (s.from.time_s && s.to.time_s && *s.from.time_s > *s.to.time_s)
     throw ParamError("from", "from (" + s.from.text("") + ") is after to (" + s.to.text("") + ")");
   if (s.from.event.size() && s.from.event == s.to.event && s.from.offset_s > s.to.offset_s)

@@ -11,22 +11,17 @@
 #include <kinelab/params.hpp>
 #include <kinelab/render/axonometric.hpp>
 
+#include "time_bound.hpp"
+
 namespace kinelab_stick {
 
-/// A `from`/`to` bound: a time in seconds, or an event name with an optional offset in
-/// seconds ("takeoff", "takeoff-0.2", "touchdown+0.1"); unset means the trial's end.
-struct TimeBound {
-  std::optional<double> time_s;  ///< a time, s
-  std::string event;             ///< an event name (when time_s is unset and this is not empty)
-  double offset_s = 0.0;         ///< added to the event's time, s
-  bool set() const { return time_s.has_value() || !event.empty(); }
-  /// "1.25 s", "takeoff-0.2 s" or "start"/"end" (`fallback`) for messages and titles.
-  std::string text(const std::string& fallback) const;
-};
+/// A `from`/`to` bound: a time or an event with an offset (shared with the other renderers).
+using kinelab_draw::TimeBound;
 
 /// Everything render.stick draws with, checked.
 struct StickSettings {
   kinelab::render::View view;     ///< the viewpoint (phi/theta or a plane)
+  std::optional<kinelab::render::Plane> plane;  ///< the fixed plane, when one is named
   std::string view_label;         ///< e.g. "phi 45°, theta -45°" or "sagittal plane"
   double interval_s = 1.0 / 12;   ///< time between drawn frames, s
   TimeBound from, to;             ///< the drawn time window

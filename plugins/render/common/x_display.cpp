@@ -9,7 +9,7 @@
 
 #include <kinelab/error.hpp>
 
-namespace kinelab_stick {
+namespace kinelab_draw {
 
 namespace {
 
@@ -45,4 +45,4 @@ void require_x_server(const std::string& plugin_name) {
                              " cannot be opened: run under a virtual display, e.g. `xvfb-run -a kinelab run CONFIG`");
 }
 
-}  // namespace kinelab_stick
+}  // namespace kinelab_draw

@@ -1,0 +1,20 @@
+# kinelab_render_draw: what the stock render.* plugins share beyond the toolkit-free geometry
+# of kinelab::render: `from`/`to`/`at` time bounds (times or events), body sides and their
+# colours, the links of one frame, axis ticks, Context2D painting helpers, PNG/SVG output and
+# the X server check. Static and position-independent: linked into each plugin module.
+find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel RenderingCore RenderingOpenGL2
+  RenderingFreeType RenderingContext2D RenderingContextOpenGL2 RenderingGL2PSOpenGL2
+  IOExportGL2PS IOImage)
+find_package(X11 REQUIRED)
+add_library(kinelab_render_draw STATIC
+  time_bound.cpp body_lines.cpp axis_ticks.cpp context_paint.cpp context_output.cpp x_display.cpp)
+set_target_properties(kinelab_render_draw PROPERTIES
+  POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+target_include_directories(kinelab_render_draw PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(kinelab_render_draw PUBLIC kinelab::render kinelab::sdk ${VTK_LIBRARIES} X11::X11)
+if(TARGET kinelab_warnings)
+  target_link_libraries(kinelab_render_draw PRIVATE kinelab_warnings)
+endif()
+# The object factories (OpenGL2 windows, the gl2ps exporter's override) register in the
+# translation units that create those objects: here.
+vtk_module_autoinit(TARGETS kinelab_render_draw MODULES ${VTK_LIBRARIES})
