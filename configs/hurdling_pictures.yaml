@@ -80,3 +80,10 @@ stages:
     with: {plane: sagittal, from: takeoff-0.2, to: takeoff+0.2, interval_s: 0.04, follow: left_hip,
            zoom_width_m: 3.4, trajectory: [left_toe, left_ankle], file: stick_fig10_takeoff.png,
            title: "Takeoff, sample capture: sagittal plane, zoomed on the left hip (paper Fig. 10)"}
+
+  # Paper Fig. 9: the posture at takeoff in the three planes and a free view (phi 45, theta -45).
+  - id: fig9_takeoff
+    use: render.four_pane
+    inputs: {points: filter, events: contacts}
+    with: {at: takeoff, phi_deg: 45, theta_deg: -45, file: four_pane_fig9_takeoff.png, svg: true,
+           title: "Takeoff, sample capture: the three planes and a free view (paper Fig. 9)"}

@@ -12,12 +12,23 @@ kinelab_add_test(render_core_test SOURCES
 # render.stick (plugins/render/stick) through the testing kit, and configs/hurdling_pictures.yaml
 # through the CLI. They render with VTK: run under an X server (xvfb-run; scripts/test does).
 find_package(VTK REQUIRED COMPONENTS IOImage CommonDataModel)
+# The renderer tests' PNG reader, colour matching and synthetic walker.
+add_library(render_test_support STATIC stick_test_support.cpp)
+target_link_libraries(render_test_support PUBLIC kinelab::sdk VTK::IOImage VTK::CommonDataModel
+  PRIVATE kinelab_warnings)
 kinelab_add_test(render_stick_test SOURCES
   render_stick_test.cpp
   render_stick_pipeline_test.cpp
-  stick_test_support.cpp
   ${PROJECT_SOURCE_DIR}/plugins/render/stick/canvas_layout.cpp
-  LIBRARIES kinelab::render VTK::IOImage VTK::CommonDataModel)
+  LIBRARIES kinelab::render render_test_support)
 target_include_directories(render_stick_test PRIVATE ${PROJECT_SOURCE_DIR}/sdk/render/include)
-add_dependencies(render_stick_test render_stick input_points2d calibrate_dlt sync_spline reconstruct_dlt
+add_dependencies(render_stick_test render_stick render_four_pane input_points2d calibrate_dlt sync_spline reconstruct_dlt
   filter_butterworth metric_relative_angle metric_euler events_detect export_csv)
+
+# render.four_pane (plugins/render/four_pane) through the testing kit; under an X server.
+kinelab_add_test(render_four_pane_test SOURCES
+  render_four_pane_test.cpp
+  ${PROJECT_SOURCE_DIR}/plugins/render/four_pane/four_pane_layout.cpp
+  LIBRARIES kinelab::render render_test_support)
+target_include_directories(render_four_pane_test PRIVATE ${PROJECT_SOURCE_DIR}/sdk/render/include)
+add_dependencies(render_four_pane_test render_four_pane)

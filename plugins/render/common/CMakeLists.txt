@@ -7,7 +7,7 @@ find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel RenderingCore Re
   IOExportGL2PS IOImage)
 find_package(X11 REQUIRED)
 add_library(kinelab_render_draw STATIC
-  time_bound.cpp body_lines.cpp axis_ticks.cpp context_paint.cpp context_output.cpp x_display.cpp)
+  time_bound.cpp picture_params.cpp body_lines.cpp axis_ticks.cpp context_paint.cpp context_output.cpp x_display.cpp)
 set_target_properties(kinelab_render_draw PROPERTIES
   POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_include_directories(kinelab_render_draw PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

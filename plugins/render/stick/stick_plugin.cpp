@@ -3,6 +3,7 @@
 // zoomed and clipped to the pane (kinelab::render), drawn offscreen with VTK.
 #include <kinelab/kinelab.hpp>
 
+#include "picture_params.hpp"
 #include "stick_canvas.hpp"
 #include "stick_figure.hpp"
 #include "stick_sampling.hpp"
@@ -17,10 +18,7 @@ using kinelab::time_text;
 constexpr const char* plugin_name = "render.stick";
 
 std::string default_title(const kinelab::Points3D& points, const StickSettings& s) {
-  std::string trial = points.meta.get(kinelab::meta_keys::trial);
-  if (trial.empty()) trial = std::filesystem::path(points.meta.get(kinelab::meta_keys::source_file)).filename().string();
-  if (trial.empty()) trial = "trial";
-  return trial + ": stick pictures, " + s.view_label;
+  return kinelab_draw::trial_name(points) + ": stick pictures, " + s.view_label;
 }
 
 class StickStage final : public kinelab::Stage {
@@ -55,7 +53,7 @@ class StickStage final : public kinelab::Stage {
       draw_stick_picture(figure, layout, text, temp, {});
     });
     if (s_.svg) {
-      const std::string svg = s_.file.substr(0, s_.file.size() - 4) + ".svg";
+      const std::string svg = kinelab_draw::svg_sibling(s_.file);
       ctx.write_artifact_file(svg, "stick pictures (SVG): " + what, [&](const std::filesystem::path& temp) {
         draw_stick_picture(figure, layout, text, {}, temp);
       });

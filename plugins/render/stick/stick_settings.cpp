@@ -7,6 +7,8 @@
 #include <kinelab/suggest.hpp>
 #include <kinelab/value.hpp>
 
+#include "picture_params.hpp"
+
 namespace kinelab_stick {
 
 using kinelab::ParamError;
@@ -97,14 +99,10 @@ StickSettings parse_stick_settings(const kinelab::Params& params, const kinelab:
   s.trajectory = params.string_list("trajectory");
   for (const auto& l : s.trajectory) require_landmark(model, l, "trajectory");
 
-  const auto size = params.number_list("size");
-  if (size.size() != 2 || size[0] != std::floor(size[0]) || size[1] != std::floor(size[1]))
-    throw ParamError("size", "expected [width, height] in whole pixels, e.g. [1600, 900]");
-  s.width_px = static_cast<int>(size[0]);
-  s.height_px = static_cast<int>(size[1]);
-  s.file = params.string("file");
-  if (s.file.size() < 5 || s.file.substr(s.file.size() - 4) != ".png")
-    throw ParamError("file", "the picture is a PNG: the name must end in .png, got '" + s.file + "'");
+  const auto size = kinelab_draw::parse_image_size(params);
+  s.width_px = size.width_px;
+  s.height_px = size.height_px;
+  s.file = kinelab_draw::parse_png_file(params);
   s.svg = params.boolean("svg");
   s.title = params.string("title");
   if (model.links.empty())

@@ -1,0 +1,28 @@
+#pragma once
+// What every stock picture's parameters and titles share: the image size, the PNG artifact
+// name and its SVG sibling, and the trial's name for default titles.
+#include <string>
+
+#include <kinelab/data/points3d.hpp>
+#include <kinelab/params.hpp>
+
+namespace kinelab_draw {
+
+/// An image size, pixels.
+struct ImageSize {
+  int width_px = 0, height_px = 0;
+};
+
+/// Parameter `size` as [width, height] in whole pixels. Throws kinelab::ParamError.
+ImageSize parse_image_size(const kinelab::Params& params);
+
+/// Parameter `file`, which must end in .png. Throws kinelab::ParamError.
+std::string parse_png_file(const kinelab::Params& params);
+
+/// "<stem>.svg" for "<stem>.png".
+std::string svg_sibling(const std::string& png_file);
+
+/// The trial's name: the points' meta `trial`, else their source file's name, else "trial".
+std::string trial_name(const kinelab::Points3D& points);
+
+}  // namespace kinelab_draw

@@ -1,0 +1,23 @@
+#pragma once
+// Draws a FourPaneFigure with VTK's Context2D API offscreen (an X server is needed:
+// x_display.hpp) and writes it as PNG and, optionally, vector SVG.
+#include <filesystem>
+#include <string>
+
+#include "four_pane_figure.hpp"
+#include "four_pane_layout.hpp"
+
+namespace kinelab_four_pane {
+
+/// The picture's title lines.
+struct FourPaneText {
+  std::string title;     ///< top line
+  std::string subtitle;  ///< second line: the instant and the scale
+};
+
+/// Renders `figure` and writes a PNG at `png_path` and an SVG at `svg_path`, each only when
+/// its path is not empty. Throws kinelab::DataError when VTK cannot write a file.
+void draw_four_pane_picture(const FourPaneFigure& figure, const FourPaneLayout& layout, const FourPaneText& text,
+                            const std::filesystem::path& png_path, const std::filesystem::path& svg_path);
+
+}  // namespace kinelab_four_pane
