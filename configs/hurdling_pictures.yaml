@@ -87,3 +87,12 @@ stages:
     inputs: {points: filter, events: contacts}
     with: {at: takeoff, phi_deg: 45, theta_deg: -45, file: four_pane_fig9_takeoff.png, svg: true,
            title: "Takeoff, sample capture: the three planes and a free view (paper Fig. 9)"}
+
+  # Paper Fig. 11: the takeoff (left) knee's angle through the flight phase over the hurdle,
+  # from just before takeoff to just after the next touchdown, with the contact events marked.
+  - id: fig11_knee
+    use: render.plot
+    inputs: {series: knee, events: contacts}
+    with: {series: [knee_angle], from: takeoff-0.1, to: 1.05, file: plot_fig11_knee.png, svg: true,
+           y_label: "knee angle, left (deg)",
+           title: "Sample capture: left knee angle through the flight phase (paper Fig. 11)"}

@@ -32,3 +32,7 @@ kinelab_add_test(render_four_pane_test SOURCES
   LIBRARIES kinelab::render render_test_support)
 target_include_directories(render_four_pane_test PRIVATE ${PROJECT_SOURCE_DIR}/sdk/render/include)
 add_dependencies(render_four_pane_test render_four_pane)
+
+# render.plot (plugins/render/plot) through the testing kit; under an X server.
+kinelab_add_test(render_plot_test SOURCES render_plot_test.cpp LIBRARIES render_test_support)
+add_dependencies(render_plot_test render_plot)

@@ -16,9 +16,7 @@
 
 namespace kinelab_draw {
 
-namespace {
-
-void write_png(vtkRenderWindow* window, const std::filesystem::path& png_path) {
+void write_window_png(vtkRenderWindow* window, const std::filesystem::path& png_path) {
   vtkNew<vtkWindowToImageFilter> grab;
   grab->SetInput(window);
   grab->ReadFrontBufferOff();
@@ -33,7 +31,7 @@ void write_png(vtkRenderWindow* window, const std::filesystem::path& png_path) {
 }
 
 // gl2ps writes <prefix>.svg: export beside the target, then move it there.
-void write_svg(vtkRenderWindow* window, const std::filesystem::path& svg_path, const std::string& title) {
+void write_window_svg(vtkRenderWindow* window, const std::filesystem::path& svg_path, const std::string& title) {
   const std::filesystem::path prefix = svg_path.string() + ".gl2ps";
   vtkNew<vtkGL2PSExporter> svg;
   svg->SetRenderWindow(window);
@@ -47,8 +45,6 @@ void write_svg(vtkRenderWindow* window, const std::filesystem::path& svg_path, c
   std::filesystem::rename(prefix.string() + ".svg", svg_path, ec);
   if (ec) throw kinelab::DataError("VTK's gl2ps exporter wrote no SVG for " + svg_path.string() + ": " + ec.message());
 }
-
-}  // namespace
 
 void render_context_item(vtkContextItem* item, int width_px, int height_px, const std::filesystem::path& png_path,
                          const std::filesystem::path& svg_path, const std::string& title) {
@@ -64,8 +60,8 @@ void render_context_item(vtkContextItem* item, int width_px, int height_px, cons
   window->SetSize(width_px, height_px);
   window->AddRenderer(renderer);
   window->Render();
-  if (!png_path.empty()) write_png(window, png_path);
-  if (!svg_path.empty()) write_svg(window, svg_path, title);
+  if (!png_path.empty()) write_window_png(window, png_path);
+  if (!svg_path.empty()) write_window_svg(window, svg_path, title);
 }
 
 }  // namespace kinelab_draw

@@ -6,6 +6,7 @@
 #include <string>
 
 class vtkContextItem;
+class vtkRenderWindow;
 
 namespace kinelab_draw {
 
@@ -14,5 +15,12 @@ namespace kinelab_draw {
 /// kinelab::DataError when VTK cannot write a file.
 void render_context_item(vtkContextItem* item, int width_px, int height_px, const std::filesystem::path& png_path,
                          const std::filesystem::path& svg_path, const std::string& title);
+
+/// Writes what `window` shows (rendered) as a PNG. Throws kinelab::DataError when VTK cannot.
+void write_window_png(vtkRenderWindow* window, const std::filesystem::path& png_path);
+
+/// Writes what `window` shows as an SVG titled `title` with gl2ps (Context2D and chart items
+/// as vectors). Throws kinelab::DataError when gl2ps writes nothing.
+void write_window_svg(vtkRenderWindow* window, const std::filesystem::path& svg_path, const std::string& title);
 
 }  // namespace kinelab_draw

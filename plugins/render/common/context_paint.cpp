@@ -16,12 +16,12 @@ namespace {
 constexpr const char* font_regular = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
 constexpr const char* font_bold = "/usr/share/fonts/truetype/dejavu/DejaVuSans-Bold.ttf";
 
+}  // namespace
+
 std::array<unsigned char, 3> rgb(const char* hex) {
   const unsigned long v = std::strtoul(hex + 1, nullptr, 16);
   return {static_cast<unsigned char>(v >> 16), static_cast<unsigned char>(v >> 8), static_cast<unsigned char>(v)};
 }
-
-}  // namespace
 
 void set_pen(vtkContext2D* p, const char* hex, double width) {
   const auto c = rgb(hex);
@@ -30,13 +30,17 @@ void set_pen(vtkContext2D* p, const char* hex, double width) {
   p->GetPen()->SetLineType(vtkPen::SOLID_LINE);
 }
 
-void set_font(vtkContext2D* p, double size_px, bool bold, int h_just, int v_just, double angle_deg) {
-  vtkTextProperty* t = p->GetTextProp();
+void use_font(vtkTextProperty* t, double size_px, bool bold) {
   t->SetFontFamily(VTK_FONT_FILE);
   t->SetFontFile(bold ? font_bold : font_regular);
   t->SetFontSize(static_cast<int>(size_px + 0.5));
   t->SetColor(0.1, 0.1, 0.1);
   t->SetBold(false);
+}
+
+void set_font(vtkContext2D* p, double size_px, bool bold, int h_just, int v_just, double angle_deg) {
+  vtkTextProperty* t = p->GetTextProp();
+  use_font(t, size_px, bold);
   t->SetOrientation(angle_deg);
   t->SetJustification(h_just);
   t->SetVerticalJustification(v_just);
