@@ -46,7 +46,7 @@ class FourPaneStage final : public kinelab::Stage {
     const Eigen::Index frame = frame_at(*points, t_s, at_text);
     const FourPaneLayout layout = four_pane_layout(s_.width_px, s_.height_px);
     const FourPaneFigure figure = build_four_pane_figure(*points, *model, frame, s_, layout);
-    const std::string instant = "t = " + time_text(points->time_s(frame)) + " s (frame " + std::to_string(frame) +
+    const std::string instant = "t = " + time_text(points->time_s(frame)) + " s (frame " + std::to_string(points->first_frame + frame) +
                                 (s_.at.event.empty() ? "" : ", " + at_text) + ")";
     const FourPaneText text{
         s_.title.empty() ? kinelab_draw::trial_name(*points) + ": the three planes and a free view" : s_.title,
