@@ -72,6 +72,13 @@ target_link_libraries(kinelab_toolkit PUBLIC kinelab_sdk PRIVATE Threads::Thread
 # or NaN means need no errno, which lets them stay inline instructions.
 set_source_files_properties(src/math/dlt_triangulation.cpp src/math/dlt_triangulation_dense.cpp
   PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno")
+# The libFuzzer build (KINELAB_FUZZ, clang) ignores the dense kernels' `#pragma GCC target`:
+# the file is compiled for AVX-512 as a whole there. The fuzz targets never call it (they
+# read files); it is only compiled so that the toolkit links.
+if(KINELAB_FUZZ)
+  set_property(SOURCE src/math/dlt_triangulation_dense.cpp APPEND PROPERTY COMPILE_OPTIONS
+    "-mavx2;-mfma;-mavx512f;-mavx512dq;-mavx512bw;-mavx512vl;-Wno-unknown-pragmas")
+endif()
 
 include(cmake/kinelabPlugin.cmake)
 

@@ -93,7 +93,10 @@ struct Thrown {
 
 std::string check_outputs(const PluginInfo& info, const Outputs& outputs) {
   std::map<std::string, int> counts;
-  for (const auto& [port, data] : outputs.items()) {
+  for (const auto& item : outputs.items()) {
+    // Named references, not a structured binding: clang 14 cannot capture a binding in a lambda.
+    const auto& port = item.first;
+    const auto& data = item.second;
     auto spec = std::find_if(info.outputs.begin(), info.outputs.end(), [&](const PortSpec& p) { return p.name == port; });
     if (spec == info.outputs.end()) return "it returned data on undeclared output port '" + port + "'";
     if (kind_of(data) != spec->kind)

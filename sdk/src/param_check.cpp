@@ -127,7 +127,10 @@ CheckedParams check_params(const std::string& plugin_name, const std::string& st
     out.order.push_back(name);
   };
   if (with.is_map()) {
-    for (const auto& [name, v] : with.as_map()) {
+    for (const auto& entry : with.as_map()) {
+      // Named references, not a structured binding: clang 14 cannot capture a binding in a lambda.
+      const auto& name = entry.first;
+      const auto& v = entry.second;
       auto spec = std::find_if(specs.begin(), specs.end(), [&](const ParamSpec& p) { return p.name == name; });
       if (spec == specs.end()) {
         std::string known;

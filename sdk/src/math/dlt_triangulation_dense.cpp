@@ -58,6 +58,15 @@ void general_point(const DenseJob& job, Eigen::Index p) {
 namespace avx512 {
 namespace {
 
+// Two-vector shuffle with constant indices: GCC's __builtin_shuffle (as written before), or
+// clang's __builtin_shufflevector (the libFuzzer build, scripts/fuzz).
+#ifndef KINELAB_SHUFFLE
+#if defined(__clang__)
+#define KINELAB_SHUFFLE(a, b, ...) __builtin_shufflevector(a, b, __VA_ARGS__)
+#else
+#define KINELAB_SHUFFLE(a, b, ...) __builtin_shuffle(a, b, M{__VA_ARGS__})
+#endif
+#endif
 typedef double V __attribute__((vector_size(8 * sizeof(double))));
 typedef long long M __attribute__((vector_size(8 * sizeof(long long))));
 constexpr int kWidth = 8;
@@ -66,8 +75,8 @@ inline void load_pairs(const double* src, V& u, V& v) {
   V a, b;
   std::memcpy(&a, src, sizeof a);
   std::memcpy(&b, src + kWidth, sizeof b);
-  u = __builtin_shuffle(a, b, M{0, 2, 4, 6, 8, 10, 12, 14});
-  v = __builtin_shuffle(a, b, M{1, 3, 5, 7, 9, 11, 13, 15});
+  u = KINELAB_SHUFFLE(a, b, 0, 2, 4, 6, 8, 10, 12, 14);
+  v = KINELAB_SHUFFLE(a, b, 1, 3, 5, 7, 9, 11, 13, 15);
 }
 // The maskz forms: GCC 12's unmasked ones read an "undefined" register it then warns about.
 inline void sqrt_lanes(const V& x, V& r) { r = reinterpret_cast<V>(_mm512_maskz_sqrt_pd(0xFF, reinterpret_cast<__m512d>(x))); }
@@ -84,9 +93,9 @@ inline void put(double* dst, const V& v) {
 template <bool kStream>
 inline void store_xyz(double* dst, const V& x, const V& y, const V& z) {
   // x0 y0 z0 x1 y1 z1 x2 y2 | z2 x3 y3 z3 x4 y4 z4 x5 | y5 z5 x6 y6 z6 x7 y7 z7
-  const V a = __builtin_shuffle(__builtin_shuffle(x, y, M{0, 8, 0, 1, 9, 0, 2, 10}), z, M{0, 1, 8, 3, 4, 9, 6, 7});
-  const V b = __builtin_shuffle(__builtin_shuffle(x, y, M{0, 3, 11, 0, 4, 12, 0, 5}), z, M{10, 1, 2, 11, 4, 5, 12, 7});
-  const V c = __builtin_shuffle(__builtin_shuffle(x, y, M{13, 0, 6, 14, 0, 7, 15, 0}), z, M{0, 13, 2, 3, 14, 5, 6, 15});
+  const V a = KINELAB_SHUFFLE(KINELAB_SHUFFLE(x, y, 0, 8, 0, 1, 9, 0, 2, 10), z, 0, 1, 8, 3, 4, 9, 6, 7);
+  const V b = KINELAB_SHUFFLE(KINELAB_SHUFFLE(x, y, 0, 3, 11, 0, 4, 12, 0, 5), z, 10, 1, 2, 11, 4, 5, 12, 7);
+  const V c = KINELAB_SHUFFLE(KINELAB_SHUFFLE(x, y, 13, 0, 6, 14, 0, 7, 15, 0), z, 0, 13, 2, 3, 14, 5, 6, 15);
   put<kStream>(dst, a);
   put<kStream>(dst + kWidth, b);
   put<kStream>(dst + 2 * kWidth, c);
@@ -117,8 +126,8 @@ inline void load_pairs(const double* src, V& u, V& v) {
   V a, b;
   std::memcpy(&a, src, sizeof a);
   std::memcpy(&b, src + kWidth, sizeof b);
-  u = __builtin_shuffle(a, b, M{0, 2, 4, 6});
-  v = __builtin_shuffle(a, b, M{1, 3, 5, 7});
+  u = KINELAB_SHUFFLE(a, b, 0, 2, 4, 6);
+  v = KINELAB_SHUFFLE(a, b, 1, 3, 5, 7);
 }
 inline void sqrt_lanes(const V& x, V& r) { r = reinterpret_cast<V>(_mm256_sqrt_pd(reinterpret_cast<__m256d>(x))); }
 inline bool all_set(const M& m) { return _mm256_movemask_pd(reinterpret_cast<__m256d>(m)) == 0xF; }
@@ -134,9 +143,9 @@ inline void put(double* dst, const V& v) {
 template <bool kStream>
 inline void store_xyz(double* dst, const V& x, const V& y, const V& z) {
   // x0 y0 z0 x1 | y1 z1 x2 y2 | z2 x3 y3 z3
-  const V a = __builtin_shuffle(__builtin_shuffle(x, y, M{0, 4, 0, 1}), z, M{0, 1, 4, 3});
-  const V b = __builtin_shuffle(__builtin_shuffle(x, y, M{5, 0, 2, 6}), z, M{0, 5, 2, 3});
-  const V c = __builtin_shuffle(__builtin_shuffle(x, y, M{0, 3, 7, 0}), z, M{6, 1, 2, 7});
+  const V a = KINELAB_SHUFFLE(KINELAB_SHUFFLE(x, y, 0, 4, 0, 1), z, 0, 1, 4, 3);
+  const V b = KINELAB_SHUFFLE(KINELAB_SHUFFLE(x, y, 5, 0, 2, 6), z, 0, 5, 2, 3);
+  const V c = KINELAB_SHUFFLE(KINELAB_SHUFFLE(x, y, 0, 3, 7, 0), z, 6, 1, 2, 7);
   put<kStream>(dst, a);
   put<kStream>(dst + kWidth, b);
   put<kStream>(dst + 2 * kWidth, c);
