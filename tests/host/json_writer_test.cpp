@@ -20,6 +20,15 @@ TEST(HostJsonWriter, QuoteEscapes) {
   EXPECT_EQ(JsonWriter::quote("\xc3\xa9t\xc3\xa9 \xe2\x86\x92"), "\"\xc3\xa9t\xc3\xa9 \xe2\x86\x92\"");  // UTF-8 passes through
 }
 
+// Bytes that are not UTF-8 would make run.json invalid JSON (RFC 8259 requires UTF-8): each
+// becomes U+FFFD, and the well-formed text around it is kept.
+TEST(HostJsonWriter, BytesThatAreNotUtf8BecomeReplacementCharacters) {
+  EXPECT_EQ(JsonWriter::quote("caf\xe9 ok"), "\"caf\\ufffd ok\"");        // Latin-1 e-acute
+  EXPECT_EQ(JsonWriter::quote("\xe2\x86"), "\"\\ufffd\\ufffd\"");        // a cut 3-byte sequence
+  EXPECT_EQ(JsonWriter::quote("\xc3\xa9\xff\xc3\xa9"), "\"\xc3\xa9\\ufffd\xc3\xa9\"");  // valid around it
+  EXPECT_EQ(JsonWriter::quote("\xed\xa0\x80"), "\"\\ufffd\\ufffd\\ufffd\"");  // a UTF-16 surrogate
+}
+
 TEST(HostJsonWriter, EveryControlCharacterRoundTripsThroughPython) {
   std::string nasty;
   for (int c = 0; c < 0x20; ++c) nasty += static_cast<char>(c);

@@ -3,7 +3,7 @@
 # in-process through the testing kit (kinelab/testing.hpp); pipeline tests run the CLI.
 set(_io_plugins input_points2d input_dltdv input_deeplabcut input_points3d sync_spline fill_spline export_csv)
 
-kinelab_add_test(io_csv_test SOURCES csv_table_test.cpp csv_writer_test.cpp fixed_point_text_test.cpp points3d_csv_test.cpp
+kinelab_add_test(io_csv_test SOURCES csv_table_test.cpp csv_writer_test.cpp fixed_point_text_test.cpp line_end_check_test.cpp points3d_csv_test.cpp
   LIBRARIES kinelab::toolkit)
 kinelab_add_test(io_spline_test SOURCES cubic_spline_test.cpp
   LIBRARIES kinelab::toolkit)

@@ -14,6 +14,7 @@
 
 #include <kinelab/io/csv_header.hpp>
 #include <kinelab/io/csv_table.hpp>
+#include <kinelab/io/line_end_check.hpp>
 #include <kinelab/kinelab.hpp>
 
 #include "deeplabcut_reader.hpp"
@@ -62,6 +63,8 @@ class DeeplabcutStage final : public kinelab::Stage {
     csv.header_rows = kinelab_deeplabcut::count_header_rows(text, file_.string());
     kinelab_deeplabcut::check_frame_index(text, csv.header_rows, file_.string());
     const auto table = kinelab::io::parse_csv(text, file_.string(), csv);
+    if (table.rows > 0)
+      if (auto cut = kinelab::io::unterminated_last_line(file_, table.where(table.rows - 1))) ctx.log().warn(*cut);
     kinelab_deeplabcut::ReadReport report;
     auto points = std::make_shared<kinelab::Points2D>(kinelab_deeplabcut::read_deeplabcut(table, options_, report));
     ctx.log().info("camera '" + points->camera + "': " + std::to_string(points->landmark_count()) + " body parts, " +

@@ -31,6 +31,7 @@
 
 #include <kinelab/io/csv_header.hpp>
 #include <kinelab/io/csv_table.hpp>
+#include <kinelab/io/line_end_check.hpp>
 #include <kinelab/kinelab.hpp>
 
 #include "xypts_reader.hpp"
@@ -75,6 +76,8 @@ class DltdvStage final : public kinelab::Stage {
     kinelab::io::CsvReadOptions csv;
     csv.threads = ctx.threads();
     const auto table = kinelab::io::read_csv(file_, csv);
+    if (table.rows > 0)
+      if (auto cut = kinelab::io::unterminated_last_line(file_, table.where(table.rows - 1))) ctx.log().warn(*cut);
     auto cameras = kinelab_dltdv::read_xypts(table, options_);
     for (const auto& [name, height] : options_.image_height_px) {
       bool found = false;

@@ -16,6 +16,7 @@
 
 #include <kinelab/io/csv_header.hpp>
 #include <kinelab/io/csv_table.hpp>
+#include <kinelab/io/line_end_check.hpp>
 #include <kinelab/kinelab.hpp>
 
 #include "points2d_csv_reader.hpp"
@@ -33,6 +34,8 @@ class Points2dStage final : public kinelab::Stage {
     kinelab::io::CsvReadOptions csv;
     csv.threads = ctx.threads();
     const auto table = kinelab::io::read_csv(file_, csv);
+    if (table.rows > 0)
+      if (auto cut = kinelab::io::unterminated_last_line(file_, table.where(table.rows - 1))) ctx.log().warn(*cut);
     kinelab_points2d::ReadReport report;
     kinelab_points2d::ReadOptions options = options_;
     options.threads = ctx.threads();

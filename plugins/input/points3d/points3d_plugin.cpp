@@ -6,6 +6,7 @@
 
 #include <kinelab/io/csv_header.hpp>
 #include <kinelab/io/csv_table.hpp>
+#include <kinelab/io/line_end_check.hpp>
 #include <kinelab/io/points3d_csv.hpp>
 #include <kinelab/kinelab.hpp>
 
@@ -22,7 +23,15 @@ class Points3dStage final : public kinelab::Stage {
     const auto table = kinelab::io::read_csv(file_, csv);
     kinelab::io::Points3dReadReport report;
     auto points = std::make_shared<kinelab::Points3D>(kinelab::io::read_points3d_csv(table, options_, &report));
-    if (!residuals_.empty()) kinelab::io::read_residuals_csv(kinelab::io::read_csv(residuals_, csv), *points);
+    if (table.rows > 0)
+      if (auto cut = kinelab::io::unterminated_last_line(file_, table.where(table.rows - 1))) ctx.log().warn(*cut);
+    if (!residuals_.empty()) {
+      const auto residuals = kinelab::io::read_csv(residuals_, csv);
+      if (residuals.rows > 0)
+        if (auto cut = kinelab::io::unterminated_last_line(residuals_, residuals.where(residuals.rows - 1)))
+          ctx.log().warn(*cut);
+      kinelab::io::read_residuals_csv(residuals, *points);
+    }
     std::string timing = report.fps_inferred ? "fps " + kinelab::number_text(points->fps) + " inferred from time_s"
                                              : "fps " + kinelab::number_text(points->fps);
     if (!report.time_exact && report.max_time_error_s > 0)
