@@ -271,3 +271,50 @@ TEST_F(HurdlingReport, TheCoachsTableIsTheRunsCoachSeriesCsv) {
   // velocities, 5 knee and 4 hip angles (docs/coach-numbers.md).
   EXPECT_EQ(measures, 23);
 }
+
+namespace {
+
+// The thigh's orientation row: the rotation between the computed and the true X–Y–x frame,
+// recomputed here with scipy (Rotation.from_euler("XYX"), an independent implementation of
+// the paper's sequence) from series.csv and the truth. The report prints 0.1° steps, so the
+// two agree within half a step (plus series.csv's own rounding, far smaller).
+TEST_F(HurdlingReport, TheThighOrientationErrorIsScipysRotationBetweenTheFrames) {
+  const std::string script = R"(
+import csv, sys, numpy as np
+from scipy.spatial.transform import Rotation as R
+def table(p):
+    rows = list(csv.reader(open(p)))
+    return rows[0], {round(float(r[rows[0].index('time_s')]) * 1e4): r for r in rows[1:]}
+num = lambda x: float(x) if x.strip() else float('nan')  # an empty cell is a missing sample
+h, got = table(sys.argv[1]); th, want = table(sys.argv[2])
+names = ['thigh_theta', 'thigh_psi', 'thigh_phi']
+err = []
+for k, w in want.items():
+    g = got.get(k)
+    if g is None: continue
+    a = [num(g[h.index(n)]) for n in names]; b = [num(w[th.index(n)]) for n in names]
+    if any(np.isnan(a)) or any(np.isnan(b)): continue
+    err.append(np.degrees((R.from_euler('XYX', a, degrees=True).inv() * R.from_euler('XYX', b, degrees=True)).magnitude()))
+err = np.array(err)
+print(len(err), np.sqrt(np.mean(err ** 2)), err.max())
+)";
+  const auto py = kinelab::test::run({kinelab::test::python(), "-c", script, result("series.csv").string(),
+                                      (kinelab::test::source_dir() / "data/hurdling/truth/thigh_euler.csv").string()});
+  ASSERT_EQ(py.exit_code, 0) << py.err;
+  std::istringstream in(py.out);
+  std::size_t n = 0;
+  double rmse = NAN, largest = NAN;
+  in >> n >> rmse >> largest;
+  ASSERT_GT(n, 100u);
+  const std::string text = md().substr(md().find("## Error against the truth"));
+  const auto cells = row(text, "thigh orientation (X–Y–x frame)");
+  ASSERT_EQ(cells.size(), 5u) << text;
+  EXPECT_EQ(std::stoul(cells[2]), n);
+  EXPECT_NEAR(std::stod(cells[3]), rmse, 0.05 + 1e-6);     // "2.1°": stod stops at the degree sign
+  EXPECT_NEAR(std::stod(cells[4]), largest, 0.05 + 1e-6);
+  // The per-angle rows read tens of degrees for the same frames: the orientation row is the
+  // one that says the frames are right (HurdlingPipeline.ThighEulerAnglesFollowTheTruth).
+  EXPECT_LT(rmse, 5.0);
+}
+
+}  // namespace

@@ -11,6 +11,7 @@
 
 #include "json_reader.hpp"
 #include "number_format.hpp"
+#include "orientation_error.hpp"
 
 namespace kinelab_report {
 namespace {
@@ -162,6 +163,56 @@ std::map<std::string, double> landmark_rmse_m(const kinelab::Points3D& points, c
   return out;
 }
 
+namespace {
+
+// A segment whose three X–Y–x angles (<segment>_theta, _psi, _phi) all have a truth in one
+// file gets one more row: the rotation between its computed and its true frame
+// (orientation_error.hpp), the error that means something where Θ and Φ alone do not.
+void add_orientation_rows(Table& t, Section& s, const SeriesLookup& series,
+                          const std::vector<std::pair<std::string, std::filesystem::path>>& truth_series) {
+  auto file_of = [&](const std::string& name) -> const std::filesystem::path* {
+    for (const auto& [n, f] : truth_series)
+      if (n == name) return &f;
+    return nullptr;
+  };
+  const std::string suffix = "_theta";
+  bool any = false;
+  for (const auto& [name, file] : truth_series) {
+    if (name.size() <= suffix.size() || name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0) continue;
+    const std::string segment = name.substr(0, name.size() - suffix.size());
+    const auto* psi_file = file_of(segment + "_psi");
+    const auto* phi_file = file_of(segment + "_phi");
+    if (!psi_file || !phi_file || *psi_file != file || *phi_file != file) continue;
+    const kinelab::io::CsvTable table = kinelab::io::read_csv(file);
+    const auto time_col = table.column("time_s");
+    const auto c_theta = table.column(segment + "_theta"), c_psi = table.column(segment + "_psi"),
+               c_phi = table.column(segment + "_phi");
+    if (!time_col || !c_theta || !c_psi || !c_phi) continue;  // the per-angle rows above name what is missing
+    const EulerTriple computed{series.find(segment + "_theta", "truth_series." + segment + "_theta"),
+                               series.find(segment + "_psi", "truth_series." + segment + "_psi"),
+                               series.find(segment + "_phi", "truth_series." + segment + "_phi")};
+    const std::size_t columns[3] = {*c_theta, *c_psi, *c_phi};
+    const auto errors = orientation_errors_deg(computed, table, *time_col, columns);
+    Rms rms;
+    double largest = 0.0;
+    for (double e : errors) {
+      rms.add(e);
+      largest = std::max(largest, e);
+    }
+    t.rows.push_back({segment + " orientation (X–Y–x frame)", file.filename().string(), std::to_string(rms.n),
+                      format_with_unit(rms.value(), "deg"), format_with_unit(errors.empty() ? kNaN : largest, "deg")});
+    any = true;
+  }
+  if (any)
+    s.paragraphs.push_back(
+        "An orientation row compares the segment's frame with the true one: the angle of the rotation between "
+        "them. Read it rather than the rows of Θ and Φ: near Ψ = 180° (gimbal lock) Θ and Φ are each "
+        "ill-defined, only Θ − Φ is, and (Θ, Ψ, Φ) and (Θ + 180°, −Ψ, Φ + 180°) describe the same frame, so a "
+        "per-angle difference can read 180° where the frame is right.");
+}
+
+}  // namespace
+
 Section truth_section(const kinelab::Points3D* points, const std::optional<std::filesystem::path>& truth_points,
                       const SeriesLookup& series,
                       const std::vector<std::pair<std::string, std::filesystem::path>>& truth_series) {
@@ -208,6 +259,7 @@ Section truth_section(const kinelab::Points3D* points, const std::optional<std::
       t.rows.push_back({name, file.filename().string(), std::to_string(rms.n), format_with_unit(rms.value(), unit),
                         format_with_unit(largest, unit)});
     }
+    add_orientation_rows(t, s, series, truth_series);
     s.tables.push_back(std::move(t));
   }
   return s;
