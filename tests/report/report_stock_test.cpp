@@ -318,3 +318,17 @@ print(len(err), np.sqrt(np.mean(err ** 2)), err.max())
 }
 
 }  // namespace
+
+namespace {
+
+// The charts' event marks carry the event's own name ("right_touchdown"), not the report's
+// reference syntax ("right:right_touchdown#1"), which is for configs.
+TEST_F(HurdlingReport, ChartEventMarksAreLabelledWithTheEventsNames) {
+  const std::string page = html();
+  EXPECT_NE(page.find(">right_touchdown</text>"), std::string::npos);
+  EXPECT_NE(page.find(">takeoff</text>"), std::string::npos);
+  EXPECT_EQ(page.find("touchdown#1</text>"), std::string::npos);
+  EXPECT_EQ(page.find(">left:takeoff"), std::string::npos);
+}
+
+}  // namespace

@@ -37,7 +37,7 @@ ChartLine line_of(const SeriesRef& s, const std::string& label, const char* colo
 
 std::vector<ChartMark> marks_of(const EventTimes& events) {
   std::vector<ChartMark> out;
-  for (const auto& e : events.all()) out.push_back({e.text, e.time_s});
+  for (const auto& e : events.all()) out.push_back({e.name, e.time_s});  // the chart shows when; the name says what
   return out;
 }
 
