@@ -11,7 +11,7 @@
 
 #include "kinelab/host/body_model_cache.hpp"
 #include "kinelab/host/config_variables.hpp"
-#include "kinelab/host/json_value.hpp"
+#include <kinelab/json_reader.hpp>
 #include "kinelab/host/json_writer.hpp"
 #include "kinelab/host/pipeline_config.hpp"
 #include "kinelab/host/run_summary.hpp"
@@ -168,22 +168,22 @@ TEST(JsonValue, ReadsBackWhatTheHostWritesAndRefusesMalformedText) {
   j.end_object();
   j.end_array();
   j.end_object();
-  const Value v = kh::parse_json(j.str(), "run.json");
+  const Value v = kinelab::parse_json(j.str(), "run.json");
   EXPECT_EQ(v.find("status")->as_string(), "ok \"quoted\" \\ tab\t line\n \x01 ü");
   EXPECT_EQ(v.find("duration_s")->as_number(), 0.1 + 0.2);
   EXPECT_EQ(v.find("tiny")->as_number(), 5e-324);
   EXPECT_EQ(v.find("count")->as_integer(), -9007199254740993);
   EXPECT_EQ(v.find("stages")->as_list().at(0).find("duration_s")->as_number(), 1e300);
-  EXPECT_EQ(kh::parse_json(R"(["\u00e9\ud83d\ude00", true, false, null, {}, []])", "x").to_text(),
-            kh::parse_json("[\"\xc3\xa9\xf0\x9f\x98\x80\", true, false, null, {}, []]", "x").to_text());
-  EXPECT_EQ(kh::parse_json(R"("\ud83d\ude00")", "x").as_string(), "\xf0\x9f\x98\x80");
+  EXPECT_EQ(kinelab::parse_json(R"(["\u00e9\ud83d\ude00", true, false, null, {}, []])", "x").to_text(),
+            kinelab::parse_json("[\"\xc3\xa9\xf0\x9f\x98\x80\", true, false, null, {}, []]", "x").to_text());
+  EXPECT_EQ(kinelab::parse_json(R"("\ud83d\ude00")", "x").as_string(), "\xf0\x9f\x98\x80");
   for (const std::string& bad : std::vector<std::string>{"", "{", "[1,]", "{\"a\" 1}", "01", "1.", "-", "\"\\ud800\"", "\"a", "tru", "[1] x",
                                 "\"\x01\"", "1e999", std::string(300, '[') + std::string(300, ']')}) {
     try {
-      kh::parse_json(bad, "f.json");
+      kinelab::parse_json(bad, "f.json");
       ADD_FAILURE() << "accepted: " << bad;
     } catch (const kinelab::Error& e) {
-      EXPECT_EQ(std::string(e.what()).rfind("f.json: byte ", 0), 0u) << e.what();
+      EXPECT_EQ(std::string(e.what()).rfind("f.json:1: not valid JSON at byte ", 0), 0u) << e.what();
     }
   }
 }

@@ -5,8 +5,9 @@ set(_report ${PROJECT_SOURCE_DIR}/plugins/report/html)
 kinelab_add_test(report_parts_test
   SOURCES report_parts_test.cpp report_sections_test.cpp
           ${_report}/event_times.cpp ${_report}/series_lookup.cpp ${_report}/findings.cpp
-          ${_report}/findings_sections.cpp ${_report}/json_reader.cpp ${_report}/number_format.cpp
+          ${_report}/findings_sections.cpp ${_report}/number_format.cpp
           ${_report}/base64.cpp ${_report}/measures_table.cpp ${_report}/quality_sections.cpp
+          ${_report}/orientation_error.cpp
           ${_report}/svg_chart.cpp ${_report}/report_builder.cpp ${_report}/stick_data.cpp
   LIBRARIES kinelab::toolkit)
 target_include_directories(report_parts_test PRIVATE ${_report} ${PROJECT_BINARY_DIR}/plugins/report/html)

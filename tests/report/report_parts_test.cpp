@@ -7,11 +7,11 @@
 #include <gtest/gtest.h>
 
 #include <kinelab/error.hpp>
+#include <kinelab/json_reader.hpp>
 
 #include "base64.hpp"
 #include "event_times.hpp"
 #include "findings.hpp"
-#include "json_reader.hpp"
 #include "number_format.hpp"
 #include "series_lookup.hpp"
 
@@ -172,7 +172,7 @@ TEST(ReportFindings, ShapeErrorsNameTheEntry) {
 }
 
 TEST(ReportJson, ReadsWhatSyncJsonHolds) {
-  const auto v = parse_json(
+  const auto v = kinelab::parse_json(
       R"({"method": "a \"b\" \u00e9 \ud83d\ude00", "cameras": [{"camera": "left", "reference": true, "offset_frames": 0},
           {"camera": "right", "offset_frames": 0.379, "uncertainty_frames": 1.5e-3, "curve": [[1, null]]}]})",
       "sync.json");
@@ -189,18 +189,18 @@ TEST(ReportJson, ReadsWhatSyncJsonHolds) {
 TEST(ReportJson, MalformedTextIsAnErrorWithItsLine) {
   for (const char* bad : {"{\"a\": 1,\n\"b\" 2}", "[1, 2", "{\"a\": tru}", "\"\\x\"", "[01x]", "{} {}"}) {
     try {
-      parse_json(bad, "sync.json");
+      kinelab::parse_json(bad, "sync.json");
       ADD_FAILURE() << "accepted: " << bad;
     } catch (const kinelab::DataError& e) {
       EXPECT_EQ(std::string(e.what()).rfind("sync.json:", 0), 0u) << e.what();
     }
   }
   try {
-    parse_json("{\"a\": 1,\n\"b\" 2}", "sync.json");
+    kinelab::parse_json("{\"a\": 1,\n\"b\" 2}", "sync.json");
   } catch (const kinelab::DataError& e) {
     EXPECT_EQ(std::string(e.what()).rfind("sync.json:2: ", 0), 0u) << e.what();
   }
-  EXPECT_THROW(parse_json(std::string(100, '[') + std::string(100, ']'), "deep.json"), kinelab::DataError);
+  EXPECT_THROW(kinelab::parse_json(std::string(300, '[') + std::string(300, ']'), "deep.json"), kinelab::DataError);  // deeper than 256
 }
 
 TEST(ReportBase64, Rfc4648Vectors) {

@@ -8,9 +8,11 @@
 #include <gtest/gtest.h>
 
 #include <kinelab/error.hpp>
+#include <kinelab/io/csv_table.hpp>
 
 #include "findings_sections.hpp"
 #include "measures_table.hpp"
+#include "orientation_error.hpp"
 #include "quality_sections.hpp"
 #include "report_builder.hpp"
 #include "support/test_support.hpp"
@@ -110,6 +112,29 @@ TEST(ReportGimbal, TheNumbersOfTheExplanationComeFromTheSeries) {
   EXPECT_EQ(wrapped_difference_deg(-170.0, 170.0), 20.0);
   EXPECT_THROW(read_gimbal(kinelab::Value(kinelab::Value::Map{{"euler", kinelab::Value::List{"th"}}})),
                kinelab::ParamError);
+}
+
+// Closed forms of the orientation error: the X–Y–x sequence's second solution
+// (Θ + 180°, −Ψ, Φ + 180°) is the same frame (error 0 although Θ and Φ each differ by 180°);
+// Φ off by 10° is a turn of 10° about the segment's x axis (error 10°); a missing angle
+// gives no sample.
+TEST(ReportOrientation, SecondSolutionIsTheSameFrameAndAnOffsetIsItsAngle) {
+  auto s = std::make_shared<kinelab::SeriesSet>();
+  s->fps = 100;
+  s->series = {{"seg_theta", "deg", ""}, {"seg_psi", "deg", ""}, {"seg_phi", "deg", ""}};
+  s->values.resize(3, 3);
+  s->values.row(0) << 30.0 + 180.0, -120.0, -40.0 + 180.0;  // the second solution of (30, 120, -40)
+  s->values.row(1) << 30.0, 120.0, -40.0 + 10.0;
+  s->values.row(2) << 30.0, std::nan(""), -40.0;
+  const SeriesLookup lookup({s});
+  const EulerTriple mine{lookup.find("seg_theta", "t"), lookup.find("seg_psi", "t"), lookup.find("seg_phi", "t")};
+  const auto truth = kinelab::io::parse_csv(
+      "time_s,seg_theta,seg_psi,seg_phi\n0,30,120,-40\n0.01,30,120,-40\n0.02,30,120,-40\n", "truth.csv");
+  const std::size_t columns[3] = {1, 2, 3};
+  const auto e = orientation_errors_deg(mine, truth, 0, columns);
+  ASSERT_EQ(e.size(), 2u);
+  EXPECT_NEAR(e[0], 0.0, 1e-6);  // acos near 1 loses half the digits: 1e-6° is still exact enough
+  EXPECT_NEAR(e[1], 10.0, 1e-9);
 }
 
 TEST(ReportFigures, PngsAndSvgsWithoutATwinInTheOrderWritten) {

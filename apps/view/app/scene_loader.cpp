@@ -7,7 +7,7 @@
 #include <kinelab/io/csv_table.hpp>
 
 #include "kinelab/host/body_model_loader.hpp"
-#include "kinelab/host/json_value.hpp"
+#include <kinelab/json_reader.hpp>
 #include "plugin_stage.hpp"
 
 namespace kinelab_view {
@@ -21,7 +21,7 @@ std::string lower_extension(const std::filesystem::path& p) {
 
 // The model file run.json records ({"model": {"file": ...}}), or empty when it names none.
 std::filesystem::path model_of_run(const std::filesystem::path& run_json) {
-  const kinelab::Value run = kinelab::host::load_json_file(run_json);
+  const kinelab::Value run = kinelab::load_json_file(run_json);
   const kinelab::Value* model = run.is_map() ? run.find("model") : nullptr;
   const kinelab::Value* file = model && model->is_map() ? model->find("file") : nullptr;
   return file && file->is_string() ? std::filesystem::path(file->as_string()) : std::filesystem::path();

@@ -6,7 +6,7 @@ configure_file(stick_view_js.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/stick_view_js.hp
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/stick_view.js)
 kinelab_add_plugin(report_html
   SOURCES report_plugin.cpp report_settings.cpp report_builder.cpp event_times.cpp series_lookup.cpp findings.cpp
-          findings_sections.cpp quality_sections.cpp orientation_error.cpp measures_table.cpp number_format.cpp json_reader.cpp
+          findings_sections.cpp quality_sections.cpp orientation_error.cpp measures_table.cpp number_format.cpp
           svg_chart.cpp stick_data.cpp base64.cpp markdown_writer.cpp html_writer.cpp
   LIBRARIES kinelab::toolkit)
 target_include_directories(report_html PRIVATE ${CMAKE_CURRENT_BINARY_DIR})

@@ -7,9 +7,9 @@
 #include <kinelab/error.hpp>
 #include <kinelab/io/csv_table.hpp>
 #include <kinelab/io/points3d_csv.hpp>
+#include <kinelab/json_reader.hpp>
 #include <kinelab/math/dlt.hpp>
 
-#include "json_reader.hpp"
 #include "number_format.hpp"
 #include "orientation_error.hpp"
 
@@ -119,7 +119,7 @@ Section reconstruction_section(const kinelab::Points3D& points, const kinelab::C
 Section sync_section(const std::filesystem::path& sync_json) {
   Section s{"sync", "Synchronisation", {}, {}, {}};
   const std::string source = sync_json.filename().string();
-  const kinelab::Value doc = parse_json(kinelab::io::read_text_file(sync_json), sync_json.string());
+  const kinelab::Value doc = kinelab::parse_json(kinelab::io::read_text_file(sync_json), sync_json.string());
   const kinelab::Value* cams = doc.find("cameras");
   if (!cams || !cams->is_list()) throw kinelab::DataError(sync_json.string() + ": no 'cameras' list");
   if (const kinelab::Value* m = doc.find("method"); m && m->is_string())

@@ -1,5 +1,6 @@
-#include "kinelab/host/json_value.hpp"
+#include "kinelab/json_reader.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <fstream>
@@ -7,14 +8,14 @@
 
 #include <kinelab/error.hpp>
 
-namespace kinelab::host {
+namespace kinelab {
 namespace {
 
 constexpr int kMaxDepth = 256;
 
 class JsonParser {
  public:
-  JsonParser(const std::string& text, const std::string& origin) : s_(text), origin_(origin) {}
+  JsonParser(std::string_view text, const std::string& source) : s_(text), source_(source) {}
 
   Value document() {
     Value v = value(0);
@@ -25,16 +26,19 @@ class JsonParser {
 
  private:
   [[noreturn]] void fail(const std::string& what) const {
-    throw Error(origin_ + ": byte " + std::to_string(i_ + 1) + ": " + what);
+    const std::size_t at = std::min(i_, s_.size());
+    std::size_t line = 1;
+    for (std::size_t k = 0; k < at; ++k) line += s_[k] == '\n';
+    throw DataError(source_ + ":" + std::to_string(line) + ": not valid JSON at byte " + std::to_string(at + 1) + ": " +
+                    what);
   }
 
   void skip_space() {
     while (i_ < s_.size() && (s_[i_] == ' ' || s_[i_] == '\t' || s_[i_] == '\n' || s_[i_] == '\r')) ++i_;
   }
 
-  bool literal(const char* word) {
-    const std::string w(word);
-    if (s_.compare(i_, w.size(), w) != 0) return false;
+  bool literal(std::string_view w) {
+    if (s_.substr(std::min(i_, s_.size()), w.size()) != w) return false;
     i_ += w.size();
     return true;
   }
@@ -173,7 +177,7 @@ class JsonParser {
       if (i_ < s_.size() && (s_[i_] == '+' || s_[i_] == '-')) ++i_;
       if (digits() == 0) fail("a number needs digits in its exponent");
     }
-    const std::string text = s_.substr(start, i_ - start);
+    const std::string text(s_.substr(start, i_ - start));
     errno = 0;
     if (integer) {
       const long long v = std::strtoll(text.c_str(), nullptr, 10);
@@ -185,21 +189,21 @@ class JsonParser {
     return Value(d);
   }
 
-  const std::string& s_;
-  const std::string& origin_;
+  std::string_view s_;
+  const std::string& source_;
   std::size_t i_ = 0;
 };
 
 }  // namespace
 
-Value parse_json(const std::string& text, const std::string& origin) { return JsonParser(text, origin).document(); }
+Value parse_json(std::string_view text, const std::string& source) { return JsonParser(text, source).document(); }
 
 Value load_json_file(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
-  if (!in) throw Error("cannot read " + file.string());
+  if (!in) throw DataError("cannot read " + file.string());
   std::ostringstream s;
   s << in.rdbuf();
   return parse_json(s.str(), file.string());
 }
 
-}  // namespace kinelab::host
+}  // namespace kinelab
