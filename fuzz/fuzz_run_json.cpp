@@ -1,8 +1,8 @@
 // The JSON reader `kinelab batch` reads run.json, summary.json and batch.json back with
-// (sdk/src/json_reader.cpp): any bytes give a value or a kinelab::Error, never a crash.
+// (sdk/src/json_reader.cpp, kinelab/json.hpp): any bytes give a value or a kinelab::Error, never a crash.
 #include <kinelab/error.hpp>
 
-#include <kinelab/json_reader.hpp>
+#include <kinelab/json.hpp>
 
 #include "fuzz_input.hpp"
 

@@ -8,7 +8,7 @@
 #include "kinelab/host/json_writer.hpp"
 #include "kinelab/host/run_record.hpp"
 #include "kinelab/host/sha256.hpp"
-#include <kinelab/json_reader.hpp>
+#include <kinelab/json.hpp>
 
 namespace kinelab::host {
 namespace {

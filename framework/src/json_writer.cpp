@@ -3,41 +3,11 @@
 #include <charconv>
 #include <cmath>
 
-#include <kinelab/utf8_text.hpp>
+#include <kinelab/json.hpp>
 
 namespace kinelab::host {
 
-std::string JsonWriter::quote(std::string_view s) {
-  std::string out = "\"";
-  // JSON text is UTF-8 (RFC 8259): a byte that is not part of a well-formed sequence (a
-  // plugin's message carrying Latin-1, a cut multi-byte name) becomes U+FFFD, so run.json
-  // always parses; the stock readers refuse such names before they get here.
-  while (!s.empty()) {
-    const std::size_t bad = first_invalid_utf8(s);
-    for (unsigned char c : s.substr(0, bad)) {
-      switch (c) {
-        case '"': out += "\\\""; break;
-        case '\\': out += "\\\\"; break;
-        case '\n': out += "\\n"; break;
-        case '\r': out += "\\r"; break;
-        case '\t': out += "\\t"; break;
-        default:
-          if (c < 0x20) {
-            static const char* hex = "0123456789abcdef";
-            out += "\\u00";
-            out += hex[c >> 4];
-            out += hex[c & 15];
-          } else {
-            out += static_cast<char>(c);
-          }
-      }
-    }
-    if (bad == std::string_view::npos) break;
-    out += "\\ufffd";
-    s.remove_prefix(bad + 1);
-  }
-  return out + "\"";
-}
+std::string JsonWriter::quote(std::string_view s) { return json_quote(s); }
 
 void JsonWriter::newline() {
   out_ += '\n';

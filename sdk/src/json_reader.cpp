@@ -1,4 +1,4 @@
-#include "kinelab/json_reader.hpp"
+#include "kinelab/json.hpp"
 
 #include <algorithm>
 #include <cerrno>

@@ -11,7 +11,7 @@
 
 #include "kinelab/host/body_model_cache.hpp"
 #include "kinelab/host/config_variables.hpp"
-#include <kinelab/json_reader.hpp>
+#include <kinelab/json.hpp>
 #include "kinelab/host/json_writer.hpp"
 #include "kinelab/host/pipeline_config.hpp"
 #include "kinelab/host/run_summary.hpp"

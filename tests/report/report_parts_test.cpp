@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <kinelab/error.hpp>
-#include <kinelab/json_reader.hpp>
+#include <kinelab/json.hpp>
 
 #include "base64.hpp"
 #include "event_times.hpp"

@@ -7,7 +7,7 @@
 #include <kinelab/io/csv_table.hpp>
 
 #include "kinelab/host/body_model_loader.hpp"
-#include <kinelab/json_reader.hpp>
+#include <kinelab/json.hpp>
 #include "plugin_stage.hpp"
 
 namespace kinelab_view {

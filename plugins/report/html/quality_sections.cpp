@@ -7,7 +7,7 @@
 #include <kinelab/error.hpp>
 #include <kinelab/io/csv_table.hpp>
 #include <kinelab/io/points3d_csv.hpp>
-#include <kinelab/json_reader.hpp>
+#include <kinelab/json.hpp>
 #include <kinelab/math/dlt.hpp>
 
 #include "number_format.hpp"

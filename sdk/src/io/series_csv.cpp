@@ -8,6 +8,7 @@
 
 #include "kinelab/error.hpp"
 #include "kinelab/io/csv_writer.hpp"
+#include "kinelab/json.hpp"
 #include "kinelab/number_text.hpp"
 
 namespace kinelab::io {
@@ -109,27 +110,6 @@ void write_series_json(std::ostream& out, const std::vector<const SeriesSet*>& s
   if (!out) throw Error("series JSON output failed");
 }
 
-std::string json_string(const std::string& text) {
-  std::string out = "\"";
-  for (const unsigned char c : text) {
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\r': out += "\\r"; break;
-      case '\t': out += "\\t"; break;
-      default:
-        if (c < 0x20) {
-          char buf[8];
-          std::snprintf(buf, sizeof buf, "\\u%04x", c);
-          out += buf;
-        } else {
-          out.push_back(static_cast<char>(c));
-        }
-    }
-  }
-  out.push_back('"');
-  return out;
-}
+std::string json_string(const std::string& text) { return kinelab::json_quote(text); }
 
 }  // namespace kinelab::io

@@ -6,31 +6,12 @@
 #include <cstring>
 #include <sstream>
 
+#include <kinelab/json.hpp>
+
 namespace kinelab::tools {
 namespace {
 
-// (Not called "quoted": std::quoted would win overload resolution for std::string by ADL.)
-std::string json_string(std::string_view s) {
-  std::string out = "\"";
-  for (char c : s) {
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\r': out += "\\r"; break;
-      case '\t': out += "\\t"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          char buf[8];
-          std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(static_cast<unsigned char>(c)));
-          out += buf;
-        } else {
-          out += c;
-        }
-    }
-  }
-  return out + "\"";
-}
+std::string json_string(std::string_view s) { return kinelab::json_quote(s); }
 
 // Shortest text that reads back as the same double, always with a '.' or an exponent so
 // the host reads it back as a number and not as an integer.

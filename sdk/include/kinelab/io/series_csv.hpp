@@ -36,7 +36,8 @@ KINELAB_TOOLKIT_EXPORT void write_series_csv(std::ostream& out, const std::vecto
 KINELAB_TOOLKIT_EXPORT void write_series_json(std::ostream& out, const std::vector<const SeriesSet*>& sets,
                                           const std::string& csv_file_name);
 
-/// `text` as a JSON string literal (quoted, with escapes).
+/// `text` as a JSON string literal: kinelab::json_quote (kinelab/json.hpp), kept here for
+/// the plugins that call it by this name.
 KINELAB_TOOLKIT_EXPORT std::string json_string(const std::string& text);
 
 }  // namespace kinelab::io
