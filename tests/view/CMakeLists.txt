@@ -13,3 +13,13 @@ target_link_libraries(view_gui_test PRIVATE kinelab_view_app kinelab_test_suppor
 add_dependencies(view_gui_test kinelab kinelab_view input_points3d input_c3d render_stick)
 gtest_discover_tests(view_gui_test WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_MODE PRE_TEST
   PROPERTIES TIMEOUT 300 LABELS gui)
+
+# The saved pictures against render.four_pane run by the test (four_pane_layout.cpp: where
+# the panes sit in its image), and the file dialogs driven through QTest.
+add_executable(view_save_test save_test.cpp ${PROJECT_SOURCE_DIR}/plugins/render/four_pane/four_pane_layout.cpp)
+target_include_directories(view_save_test PRIVATE ${PROJECT_SOURCE_DIR}/plugins/render/four_pane)
+target_link_libraries(view_save_test PRIVATE kinelab_view_app kinelab_test_support GTest::gtest Qt5::Test
+  kinelab_warnings)
+add_dependencies(view_save_test kinelab kinelab_view input_points3d input_c3d render_stick render_four_pane)
+gtest_discover_tests(view_save_test WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_MODE PRE_TEST
+  PROPERTIES TIMEOUT 300 LABELS gui)

@@ -24,6 +24,7 @@
 #include "event_slider.hpp"
 #include "main_window.hpp"
 #include "picking.hpp"
+#include "run_folder_fixture.hpp"
 #include "stick_pane.hpp"
 #include "support/stock_config.hpp"
 #include "support/test_support.hpp"
@@ -33,22 +34,7 @@ namespace {
 namespace fs = std::filesystem;
 using kinelab_view::MainWindow;
 
-QApplication& app() {
-  static int argc = 1;
-  static char name[] = "view_gui_test";
-  static char* argv[] = {name, nullptr};
-  static QApplication a(argc, argv);
-  return a;
-}
-
-// Shown and made the active window: Qt matches shortcuts only in the active window, and
-// Xvfb has no window manager to activate it.
-bool show_active(MainWindow& w) {
-  w.show();
-  if (!QTest::qWaitForWindowExposed(&w)) return false;
-  QApplication::setActiveWindow(&w);
-  return QApplication::activeWindow() == &w;
-}
+using kinelab_view_test::show_active;
 
 QPoint at(const Eigen::Vector2d& p) { return QPoint(static_cast<int>(std::lround(p.x())), static_cast<int>(std::lround(p.y()))); }
 
@@ -75,29 +61,7 @@ std::optional<QPoint> point_on(const kinelab_view::StickPane& pane, const kinela
   return std::nullopt;
 }
 
-class ViewGui : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    dir_ = new kinelab::test::TempDir();
-    const auto run = kinelab::test::run_kinelab({"run", kinelab::test::write_stock_analysis_config(dir_->path()).string(),
-                                                 "--out", (dir_->path() / "run").string()});
-    errors_ = run.exit_code == 0 ? "" : "kinelab run failed: " + run.err;
-  }
-  static void TearDownTestSuite() {
-    delete dir_;
-    dir_ = nullptr;
-  }
-  void SetUp() override {
-    app();
-    ASSERT_EQ(errors_, "");
-  }
-  static fs::path run_dir() { return dir_->path() / "run"; }
-
-  static kinelab::test::TempDir* dir_;
-  static std::string errors_;
-};
-kinelab::test::TempDir* ViewGui::dir_ = nullptr;
-std::string ViewGui::errors_;
+using ViewGui = kinelab_view_test::RunFolderTest;
 
 TEST_F(ViewGui, OpensTheRunFolderMarksItsEventsAndPlayAdvancesFrames) {
   MainWindow w;

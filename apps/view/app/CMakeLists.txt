@@ -1,7 +1,7 @@
 # kinelab-view: the Qt 5 Widgets window over kinelab_view_core. The window's code is a static
 # library (kinelab_view_app) so the GUI test drives the same window. Qt's moc runs for these
 # targets only (AUTOMOC set on them, not globally). The panes draw with QPainter through the
-# render library's Viewport; saved pictures come from the render.stick plugin.
+# render library's Viewport; saved pictures come from the render.stick and render.four_pane plugins.
 find_package(Qt5 REQUIRED COMPONENTS Widgets)
 add_library(kinelab_view_app STATIC main_window.cpp stick_pane.cpp event_slider.cpp plugin_stage.cpp
   scene_loader.cpp picture_saver.cpp)
@@ -17,6 +17,6 @@ set_target_properties(kinelab_view PROPERTIES OUTPUT_NAME kinelab-view
 target_link_libraries(kinelab_view PRIVATE kinelab_view_app kinelab_warnings)
 # The viewer reads through the stock input plugins and saves through render.stick.
 if(TARGET input_points3d)
-  add_dependencies(kinelab_view input_points3d input_c3d render_stick)
+  add_dependencies(kinelab_view input_points3d input_c3d render_stick render_four_pane)
 endif()
 install(TARGETS kinelab_view RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -18,15 +18,17 @@
 namespace {
 
 constexpr const char* kUsage =
-    "usage: kinelab view [--model FILE] [--single] [--phi DEG] [--theta DEG] [--frame N]\n"
-    "                    [--save FILE.png|FILE.svg] RUN_FOLDER|POINTS.csv|FILE.c3d\n"
+    "usage: kinelab view [--model FILE] [--single] [--trajectories] [--phi DEG] [--theta DEG] [--frame N]\n"
+    "                    [--pick A-B,C-D] [--save FILE.png|FILE.svg] [--screenshot FILE.png]\n"
+    "                    RUN_FOLDER|POINTS.csv|FILE.c3d\n"
     "  RUN_FOLDER    a folder `kinelab run --out` wrote: points3d.csv, events.csv, run.json's model\n"
     "  --model FILE  the body model (its stick links), instead of run.json's\n"
     "  --single      the free view alone instead of the four panes\n"
     "  --trajectories  draw the landmarks' paths over the trial\n"
     "  --phi, --theta  the free view's viewpoint, degrees (paper eqs 1-3)\n"
     "  --frame N     the frame shown first (0-based row)\n"
-    "  --save FILE   write the free view at that frame as render.stick draws it, and exit\n"
+    "  --save FILE   write the picture at that frame as the pipeline draws it (four panes: render.four_pane;\n"
+    "                --single: render.stick), with --trajectories and --pick, and exit\n"
     "  --pick A-B,C-D  pick two links (landmark pairs) as if clicked, to show their angle\n"
     "  --screenshot FILE.png  show the window, save a picture of it, and exit (docs/images)\n";
 
@@ -87,9 +89,24 @@ int main(int argc, char** argv) {
       const auto scene = kinelab_view::load_scene(target, model);
       if (frame < 0 || frame >= scene.points.frames())
         return fail("--frame " + std::to_string(frame) + " is outside 0.." + std::to_string(scene.points.frames() - 1));
-      const kinelab::render::PaneSize pane{1600, 900};
+      // No window: the four panes of a 1600 x 1200 picture (or the free view alone, 1600 x
+      // 900), each fitted to the whole trial as a pane of the window is before any zoom.
+      const kinelab::render::PaneSize whole = single ? kinelab::render::PaneSize{1600, 900}
+                                                     : kinelab::render::PaneSize{1600, 1200};
+      const kinelab::render::PaneSize pane = single ? whole : kinelab::render::PaneSize{800, 600};
       kinelab_view::SavedView saved{orbit.view(), kinelab_view::fit_zoom(scene.points, orbit.view(), pane), frame,
-                                    pane.width_px, pane.height_px};
+                                    whole.width_px, whole.height_px};
+      saved.four_panes = !single;
+      const kinelab::render::Plane planes[3] = {kinelab::render::Plane::sagittal, kinelab::render::Plane::frontal,
+                                                kinelab::render::Plane::transverse};
+      for (std::size_t k = 0; k < 3; ++k)
+        saved.pane_zooms[k] = kinelab_view::fit_zoom(scene.points, kinelab::render::plane_view(planes[k]), pane);
+      saved.pane_zooms[3] = saved.zoom;
+      saved.trajectories = trajectories;
+      if (!pick.empty()) {
+        const auto [a, b] = kinelab_view::links_by_names(scene, pick);
+        for (const auto i : {a, b}) saved.highlight.emplace_back(scene.links[i].from_name, scene.links[i].to_name);
+      }
       kinelab_view::save_view_picture(scene, saved, save);
       std::cout << "wrote " << save.string() << "\n";
       return 0;

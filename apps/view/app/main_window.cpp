@@ -238,8 +238,21 @@ QString MainWindow::view_text() const { return panes_[3]->label(); }
 
 void MainWindow::save_view(const std::filesystem::path& file) {
   if (!clock_) throw kinelab::Error("nothing is open to save");
+  save_view_picture(scene_, saved_view(), file);
+}
+
+SavedView MainWindow::saved_view() const {
   const StickPane* p = panes_[3];
-  save_view_picture(scene_, {p->view(), p->zoom(), clock_->frame(), p->width(), p->height()}, file);
+  SavedView saved{p->view(), p->zoom(), clock_ ? clock_->frame() : 0, p->width(), p->height()};
+  saved.four_panes = four_->isChecked();
+  if (saved.four_panes) {  // the picture is the grid of the four panes
+    saved.width_px = grid_->width();
+    saved.height_px = grid_->height();
+  }
+  for (int k = 0; k < 4; ++k) saved.pane_zooms[static_cast<std::size_t>(k)] = panes_[k]->zoom();
+  saved.trajectories = traj_->isChecked();
+  for (const auto i : picked_) saved.highlight.emplace_back(scene_.links[i].from_name, scene_.links[i].to_name);
+  return saved;
 }
 
 void MainWindow::open_dialog(bool folder) {
@@ -278,21 +291,15 @@ void MainWindow::show_frame_of_clock(Eigen::Index frame) {
 }
 
 void MainWindow::pick_by_names(const std::string& pair) {
-  const auto comma = pair.find(',');
-  const auto find = [&](const std::string& text) -> std::size_t {
-    const auto dash = text.find('-');
-    const std::string a = text.substr(0, dash), b = dash == std::string::npos ? "" : text.substr(dash + 1);
-    for (std::size_t i = 0; i < scene_.links.size(); ++i) {
-      const Link& l = scene_.links[i];
-      if ((l.from_name == a && l.to_name == b) || (l.from_name == b && l.to_name == a)) return i;
-    }
-    throw kinelab::Error("--pick: no link " + text + " in the model (give landmark-landmark)");
-  };
-  if (comma == std::string::npos) throw kinelab::Error("--pick: give two links, A-B,C-D");
-  const std::size_t first = find(pair.substr(0, comma)), second = find(pair.substr(comma + 1));
+  std::pair<std::size_t, std::size_t> links;
+  try {
+    links = links_by_names(scene_, pair);
+  } catch (const std::invalid_argument& e) {
+    throw kinelab::Error(e.what());
+  }
   picked_.clear();
-  pick(first);
-  pick(second);
+  pick(links.first);
+  pick(links.second);
 }
 
 }  // namespace kinelab_view

@@ -10,6 +10,7 @@
 #include <QElapsedTimer>
 #include <QMainWindow>
 
+#include "picture_saver.hpp"
 #include "playback_clock.hpp"
 #include "scene.hpp"
 
@@ -32,8 +33,12 @@ class MainWindow : public QMainWindow {
   void open_target(const std::filesystem::path& target, const std::filesystem::path& model = {});
   /// Shows a scene already loaded.
   void show_scene(Scene scene);
-  /// Saves the free pane's view at the shown frame (.png or .svg, picture_saver.hpp). Throws.
+  /// Saves what the window shows at the shown frame (.png or .svg, picture_saver.hpp): the
+  /// four panes (render.four_pane) or the free view (render.stick), with the trajectories
+  /// when they are on and the picked links highlighted. Throws kinelab::Error.
   void save_view(const std::filesystem::path& file);
+  /// What save_view draws: the views, zooms, frame, size, trajectories and picked links.
+  SavedView saved_view() const;
   /// Trajectories on or off in every pane (the View menu's check).
   void set_trajectories(bool on);
   /// Four panes (true) or the free view alone.

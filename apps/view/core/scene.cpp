@@ -19,6 +19,21 @@ void Scene::resolve_links() {
 
 std::string Scene::link_name(const Link& link) { return link.from_name + "\u2013" + link.to_name; }
 
+std::pair<std::size_t, std::size_t> links_by_names(const Scene& scene, const std::string& pair) {
+  const auto find = [&](const std::string& text) -> std::size_t {
+    const auto dash = text.find('-');
+    const std::string a = text.substr(0, dash), b = dash == std::string::npos ? "" : text.substr(dash + 1);
+    for (std::size_t i = 0; i < scene.links.size(); ++i) {
+      const Link& l = scene.links[i];
+      if ((l.from_name == a && l.to_name == b) || (l.from_name == b && l.to_name == a)) return i;
+    }
+    throw std::invalid_argument("--pick: no link " + text + " in the model (give landmark-landmark)");
+  };
+  const auto comma = pair.find(',');
+  if (comma == std::string::npos) throw std::invalid_argument("--pick: give two links, A-B,C-D");
+  return {find(pair.substr(0, comma)), find(pair.substr(comma + 1))};
+}
+
 kinelab::render::Zoom fit_zoom(const kinelab::Points3D& points, const kinelab::render::View& view,
                                kinelab::render::PaneSize pane) {
   const kinelab::render::Axonometric projection(view);

@@ -3,6 +3,7 @@
 // pictures' links; a points file opened without a model shows its landmarks only).
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -34,6 +35,10 @@ struct Scene {
   /// A link's text: "left_hip–left_knee".
   static std::string link_name(const Link& link);
 };
+
+/// The two links "from-to,from-to" names (landmark pairs, either order), as indices of
+/// `scene.links`. Throws std::invalid_argument naming the text that is not a link.
+std::pair<std::size_t, std::size_t> links_by_names(const Scene& scene, const std::string& pair);
 
 /// The zoom that shows every frame of the points from `view` in a pane of `pane`'s aspect,
 /// with a 10 % margin (the whole trial fits: the figure does not jump while playing).

@@ -11,7 +11,7 @@ find_package(X11 REQUIRED)
 find_package(PNG REQUIRED)
 find_package(ZLIB REQUIRED)
 add_library(kinelab_render_draw STATIC
-  time_bound.cpp frame_sampling.cpp picture_params.cpp view_settings.cpp body_lines.cpp axis_ticks.cpp zoom_fit.cpp canvas_layout.cpp
+  time_bound.cpp frame_sampling.cpp picture_params.cpp view_settings.cpp body_lines.cpp highlight_links.cpp axis_ticks.cpp zoom_fit.cpp canvas_layout.cpp
   context_paint.cpp context_output.cpp stick_canvas.cpp x_display.cpp
   event_marks.cpp label_stacking.cpp event_paint.cpp)
 set_target_properties(kinelab_render_draw PROPERTIES

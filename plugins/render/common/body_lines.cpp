@@ -39,6 +39,8 @@ const char* side_tint(Side side) {
   }
 }
 
+const char* highlight_colour() { return "#ff9600"; }
+
 const char* trajectory_colour(std::size_t k) {
   static constexpr std::array<const char*, 5> colours{"#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#e377c2"};
   return colours[k % colours.size()];
@@ -57,7 +59,8 @@ std::vector<ColumnLink> link_columns(const kinelab::Points3D& points, const kine
 void append_frame_lines(const kinelab::Points3D& points, const std::vector<ColumnLink>& links, Eigen::Index frame,
                         const kinelab::render::Viewport& viewport, std::vector<FigureLine>& out) {
   for (const auto& link : links)
-    if (const auto s = viewport.line(points.at(frame, link.from), points.at(frame, link.to))) out.push_back({*s, link.side});
+    if (const auto s = viewport.line(points.at(frame, link.from), points.at(frame, link.to)))
+      out.push_back({*s, link.side, link.highlighted});
 }
 
 }  // namespace kinelab_draw

@@ -27,11 +27,16 @@ const char* trajectory_colour(std::size_t k);
 /// A light tint of a side's colour (centre: dark grey), for lines that must not be taken for
 /// a plotted series of the side's colour (render.plot's event lines).
 const char* side_tint(Side side);
+/// The colour of a highlighted link (the `highlight` parameter), "#ff9600" (orange, the
+/// viewer's colour for picked links), and how much thicker than a side's line it is drawn.
+const char* highlight_colour();
+constexpr double kHighlightWidthFactor = 2.5;
 
 /// A model link as two columns of the points.
 struct ColumnLink {
   Eigen::Index from = -1, to = -1;
   Side side = Side::invalid;
+  bool highlighted = false;  ///< named by `highlight` (highlight_links.hpp)
 };
 
 /// The model's links whose two landmarks the points have. Throws kinelab::DataError when
@@ -42,6 +47,7 @@ std::vector<ColumnLink> link_columns(const kinelab::Points3D& points, const kine
 struct FigureLine {
   kinelab::render::Segment2 px;  ///< pane pixels, inside the pane
   Side side = Side::invalid;     ///< its body side
+  bool highlighted = false;      ///< drawn again over the others, thicker, in highlight_colour()
 };
 
 /// Appends frame `frame`'s links, clipped to the viewport's pane, to `out`.

@@ -42,6 +42,9 @@ class StickItem final : public vtkContextItem {
       for (const auto& l : figure->links)
         if (l.side == side) line(painter, l.px);
     }
+    pen(painter, highlight_colour(), kHighlightWidthFactor * 2.2 * layout->font_scale);  // over the sides
+    for (const auto& l : figure->links)
+      if (l.highlighted) line(painter, l.px);
     paint_event_marks(painter, figure->marks, {static_cast<double>(layout->left), static_cast<double>(layout->top),
                                                static_cast<double>(figure->pane.width_px),
                                                static_cast<double>(figure->pane.height_px), layout->height_px},
@@ -124,6 +127,8 @@ class StickItem final : public vtkContextItem {
     legend_entry(p, y -= step, side_colour(Side::centre), w, "head, shoulders, hips");
     for (std::size_t k = 0; k < text->trajectory_names.size(); ++k)
       legend_entry(p, y -= step, trajectory_colour(k), 1.6, "path of " + text->trajectory_names[k]);
+    for (const auto& name : figure->highlighted)
+      legend_entry(p, y -= step, highlight_colour(), kHighlightWidthFactor * w, name);
   }
 };
 

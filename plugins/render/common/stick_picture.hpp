@@ -24,6 +24,7 @@ struct StickPicture {
   std::size_t frames_drawn = 0;             ///< frames whose links are drawn
   std::vector<EventMark> marks;             ///< event markers, inside the pane
   std::vector<MarkedEvent> marked_events;   ///< the events of `marks`, for descriptions
+  std::vector<std::string> highlighted;     ///< legend entries of the highlighted links (highlight_names)
 };
 
 }  // namespace kinelab_draw

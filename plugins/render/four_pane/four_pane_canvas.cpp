@@ -1,5 +1,8 @@
 #include "four_pane_canvas.hpp"
 
+#include <string>
+#include <vector>
+
 #include <vtkContext2D.h>
 #include <vtkContextItem.h>
 #include <vtkNew.h>
@@ -64,11 +67,18 @@ class FourPaneItem final : public vtkContextItem {
       set_font(p, sc(15), false, VTK_TEXT_RIGHT, VTK_TEXT_CENTERED);
       draw_text(p, X(-gap), Y(t.px), t.label);
     }
+    for (std::size_t k = 0; k < pane.trajectories.size(); ++k) {  // the paths under the figure
+      set_pen(p, kinelab_draw::trajectory_colour(k), sc(1.6));
+      for (const auto& s : pane.trajectories[k]) p->DrawLine(X(s.a.x()), Y(s.a.y()), X(s.b.x()), Y(s.b.y()));
+    }
     for (const Side side : {Side::centre, Side::left, Side::right}) {  // the sides over the grey
       set_pen(p, kinelab_draw::side_colour(side), sc(2.6));
       for (const auto& l : pane.lines)
         if (l.side == side) p->DrawLine(X(l.px.a.x()), Y(l.px.a.y()), X(l.px.b.x()), Y(l.px.b.y()));
     }
+    set_pen(p, kinelab_draw::highlight_colour(), kinelab_draw::kHighlightWidthFactor * sc(2.6));  // over the sides
+    for (const auto& l : pane.lines)
+      if (l.highlighted) p->DrawLine(X(l.px.a.x()), Y(l.px.a.y()), X(l.px.b.x()), Y(l.px.b.y()));
     kinelab_draw::paint_event_marks(p, pane.marks, {static_cast<double>(r.x), static_cast<double>(r.y), w, h,
                                                     layout->height_px},
                                     sc(13), layout->font_scale);
@@ -93,15 +103,39 @@ class FourPaneItem final : public vtkContextItem {
     draw_text(p, centre, fy(sc(50)), text->subtitle);
   }
 
-  // One legend for all panes, centred in the bottom band.
+  // One legend for all panes in the bottom band: the sides, then the paths and the
+  // highlighted links when there are any.
   void paint_legend(vtkContext2D* p) const {
-    const double y = fy(layout->height_px - layout->legend_band / 2.0), step = sc(260);
-    double x = layout->width_px / 2.0 - 1.5 * step + sc(20);
     const double w = sc(2.6);
-    kinelab_draw::legend_entry(p, x, y, sc(36), kinelab_draw::side_colour(Side::left), w, "left side", sc(16));
-    kinelab_draw::legend_entry(p, x += step, y, sc(36), kinelab_draw::side_colour(Side::right), w, "right side", sc(16));
-    kinelab_draw::legend_entry(p, x += step, y, sc(36), kinelab_draw::side_colour(Side::centre), w,
-                               "head, shoulders, hips", sc(16));
+    struct Entry {
+      const char* colour;
+      double width;
+      std::string label;
+    };
+    std::vector<Entry> entries{{kinelab_draw::side_colour(Side::left), w, "left side"},
+                               {kinelab_draw::side_colour(Side::right), w, "right side"},
+                               {kinelab_draw::side_colour(Side::centre), w, "head, shoulders, hips"}};
+    if (!figure->trajectory_legend.empty())
+      entries.push_back({kinelab_draw::trajectory_colour(0), sc(1.6), figure->trajectory_legend});
+    if (!figure->highlight_legend.empty())
+      entries.push_back({kinelab_draw::highlight_colour(), kinelab_draw::kHighlightWidthFactor * w,
+                         figure->highlight_legend});
+    const double y = fy(layout->height_px - layout->legend_band / 2.0);
+    if (entries.size() == 3) {  // the sides alone: centred, 260 px apart at 1600 px
+      double x = layout->width_px / 2.0 - 1.5 * sc(260) + sc(20);
+      for (const auto& e : entries) {
+        kinelab_draw::legend_entry(p, x, y, sc(36), e.colour, e.width, e.label, sc(16));
+        x += sc(260);
+      }
+      return;
+    }
+    // More entries: from the left edge, 250 px apart, the last (the longest, the links' names)
+    // keeping the rest of the band.
+    double x = sc(40);
+    for (const auto& e : entries) {
+      kinelab_draw::legend_entry(p, x, y, sc(36), e.colour, e.width, e.label, sc(16));
+      x += sc(250);
+    }
   }
 };
 

@@ -44,6 +44,12 @@ std::string pane_title(std::size_t k, const FourPaneSettings& s) {
   }
 }
 
+std::string join(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
 }  // namespace
 
 std::array<kr::View, 4> pane_views(const FourPaneSettings& settings) {
@@ -55,7 +61,8 @@ FourPaneFigure build_four_pane_figure(const kinelab::Points3D& points, const kin
                                       Eigen::Index frame, const kinelab_draw::EventInputs& events,
                                       const FourPaneSettings& settings,
                                       const FourPaneLayout& layout) {
-  const auto links = kinelab_draw::link_columns(points, model);
+  auto links = kinelab_draw::link_columns(points, model);
+  kinelab_draw::mark_highlighted(points, settings.highlight, links);
   const auto views = pane_views(settings);
   std::array<Extent, 4> extents;
   double fit_m = 0.5;  // at least half a metre across
@@ -71,18 +78,33 @@ FourPaneFigure build_four_pane_figure(const kinelab::Points3D& points, const kin
   }
   FourPaneFigure fig;
   fig.width_m = settings.width_m.value_or(fit_m);
+  if (!settings.highlight.empty())
+    fig.highlight_legend = "highlighted: " + join(kinelab_draw::highlight_names(settings.highlight));
+  if (!settings.trajectory.empty())
+    fig.trajectory_legend = settings.trajectory.size() <= 3
+                                ? "paths of " + join(settings.trajectory)
+                                : "paths of " + std::to_string(settings.trajectory.size()) + " landmarks";
   const std::array<std::optional<kr::Plane>, 4> planes{kr::Plane::sagittal, kr::Plane::frontal, kr::Plane::transverse,
                                                        std::nullopt};
   for (std::size_t k = 0; k < 4; ++k) {
     const kr::Axonometric projection(views[k]);
     const Eigen::Vector2d c = (extents[k].lo + extents[k].hi) / 2;
     // The lab point projecting onto c at depth 0: eq. 3's matrix is orthonormal.
-    const Eigen::Vector3d centre = projection.matrix.transpose() * Eigen::Vector3d(c.x(), c.y(), 0.0);
+    const Eigen::Vector3d centre = settings.zoom_centres
+                                       ? (*settings.zoom_centres)[k]
+                                       : Eigen::Vector3d(projection.matrix.transpose() * Eigen::Vector3d(c.x(), c.y(), 0.0));
     const kr::Viewport viewport(views[k], {centre, fig.width_m}, layout.panes[k].size());
     PaneFigure& pane = fig.panes[k];
     pane.title = pane_title(k, settings);
     pane.pane = layout.panes[k].size();
     kinelab_draw::append_frame_lines(points, links, frame, viewport, pane.lines);
+    for (const auto& name : settings.trajectory) {  // through every row of the trial
+      auto& path = pane.trajectories.emplace_back();
+      if (const auto c = points.landmark_index(name))
+        for (Eigen::Index f = 0; f + 1 < points.frames(); ++f)
+          if (points.has(f, *c) && points.has(f + 1, *c))
+            if (const auto seg = viewport.line(points.at(f, *c), points.at(f + 1, *c))) path.push_back(*seg);
+    }
     const double trial_from = points.time_s(0), trial_to = points.time_s(points.frames() - 1);
     for (auto& e : kinelab_draw::append_event_marks(points, events, trial_from, trial_to, viewport, pane.marks))
       if (std::none_of(fig.marked_events.begin(), fig.marked_events.end(),

@@ -24,6 +24,7 @@ struct PaneFigure {
   std::string title;                           ///< the view, e.g. "Sagittal plane (X–Y), seen from the right"
   kinelab::render::PaneSize pane;              ///< its size
   std::vector<kinelab_draw::FigureLine> lines;  ///< the frame's links, clipped to the pane
+  std::vector<std::vector<kinelab::render::Segment2>> trajectories;  ///< one path per traced landmark, clipped
   std::vector<kinelab_draw::EventMark> marks;   ///< where the trial's events happened, inside the pane
   std::vector<kinelab_draw::Tick> x_ticks, y_ticks;  ///< metres
   std::string x_label, y_label;                ///< axis titles with units
@@ -33,6 +34,8 @@ struct PaneFigure {
 struct FourPaneFigure {
   std::array<PaneFigure, 4> panes;
   double width_m = 0.0;  ///< every pane's visible width, m
+  std::string trajectory_legend;  ///< the legend entry of the paths ("" for none)
+  std::string highlight_legend;   ///< the legend entry of the highlighted links ("" for none)
   std::vector<kinelab_draw::MarkedEvent> marked_events;  ///< events marked in at least one pane, in time order
 };
 

@@ -90,7 +90,11 @@ class FourPanePlugin final : public kinelab::Plugin {
                "elements. The `events` input takes several event lists (e.g. each foot's contacts), merged in "
                "time order; an event name in `at` means its first occurrence in time. Every event of the trial "
                "is marked where it happened (a dot at its landmark at its own instant, the side's colour, name "
-               "and time) in each pane that shows that place; the artifact's description lists them.",
+               "and time) in each pane that shows that place; the artifact's description lists them. `zoom_centres` "
+               "with `width_m` puts each pane's centre at a given lab point (the viewer's saved four panes). "
+               "`trajectory` landmarks draw their paths through every frame of the trial in every pane; "
+               "`highlight` names links by their two landmarks (`[[left_hip, left_knee]]`), drawn thicker in orange "
+               "over the others, with a legend entry.",
         .inputs = {{"points", kinelab::DataKind::points3d, kinelab::Multiplicity::one, "3D landmarks"},
                    {"events", kinelab::DataKind::events, kinelab::Multiplicity::many,
                     "event lists (e.g. each foot's contacts), marked where they happened; their names `at` may give"}},
@@ -108,7 +112,7 @@ class FourPanePlugin final : public kinelab::Plugin {
     if (setup.model->links.empty())
       throw kinelab::Error("render.four_pane draws the body model's stick links, and model '" + setup.model->name +
                            "' has none (links:)");
-    return std::make_unique<FourPaneStage>(parse_four_pane_settings(params));
+    return std::make_unique<FourPaneStage>(parse_four_pane_settings(params, *setup.model));
   }
 };
 

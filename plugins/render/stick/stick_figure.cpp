@@ -55,15 +55,18 @@ StickFigure build_stick_figure(const kinelab::Points3D& points, const kinelab::B
   const kr::Viewport viewport(settings.view, choose_zoom(points, sampling, settings, projection, pane), pane);
   StickFigure fig;
   fig.pane = pane;
-  const auto links = kinelab_draw::link_columns(points, model);
+  auto links = kinelab_draw::link_columns(points, model);
+  kinelab_draw::mark_highlighted(points, settings.highlight, links);
+  fig.highlighted = kinelab_draw::highlight_names(settings.highlight);
   for (std::size_t k = 0; k < sampling.frames.size(); ++k) {
     const auto f = sampling.frames[k];
     kinelab_draw::append_frame_lines(points, links, f, viewport, fig.links);
     ++fig.frames_drawn;
     on_frame(k);
   }
-  // Trajectories through every row of the window, not only the drawn ones.
-  const auto first = sampling.frames.front(), last = sampling.frames.back();
+  // Trajectories through every row of the window (or of the trial), not only the drawn ones.
+  const auto first = settings.trajectory_over_trial ? Eigen::Index{0} : sampling.frames.front();
+  const auto last = settings.trajectory_over_trial ? points.frames() - 1 : sampling.frames.back();
   for (const auto& name : settings.trajectory) {
     const auto c = column(points, name, "trajectory");
     auto& path = fig.trajectories.emplace_back();

@@ -27,6 +27,11 @@ std::vector<ParamSpec> stick_param_specs() {
            {"Landmark the zoom centres on (its mean position over the drawn frames); needs zoom_width_m",
             "Landmarks whose paths are drawn through all frames of the window", 1600, 900}))
     specs.push_back(std::move(spec));
+  specs.push_back(ParamSpec::choice("trajectory_over", "The frames the `trajectory` paths run through: the drawn "
+                                                       "window (from..to) or the whole trial",
+                                    {"window", "trial"})
+                      .def("window"));
+  specs.push_back(kinelab_draw::highlight_param_spec());
   specs.push_back(ParamSpec::string("file", "PNG artifact name (ends in .png)").def("stick.png"));
   specs.push_back(ParamSpec::boolean("svg", "Also write the picture as vector SVG, <file stem>.svg").def(false));
   specs.push_back(ParamSpec::string("title", "Title; default: the trial (points meta trial or source_file, else the "
@@ -41,6 +46,8 @@ StickSettings parse_stick_settings(const kinelab::Params& params, const kinelab:
   s.interval_s = params.number("interval_s");
   s.file = kinelab_draw::parse_png_file(params);
   s.svg = params.boolean("svg");
+  s.trajectory_over_trial = params.string("trajectory_over") == "trial";
+  s.highlight = kinelab_draw::parse_highlight(params, model);
   if (model.links.empty())
     throw kinelab::Error("render.stick draws the body model's stick links, and model '" + model.name + "' has none (links:)");
   return s;

@@ -11,6 +11,7 @@
 #include <kinelab/params.hpp>
 #include <kinelab/render/axonometric.hpp>
 
+#include "highlight_links.hpp"
 #include "time_bound.hpp"
 #include "view_settings.hpp"
 
@@ -24,6 +25,8 @@ struct StickSettings : kinelab_draw::ViewSettings {
   double interval_s = 1.0 / 12;   ///< time between drawn frames, s
   std::string file = "stick.png";  ///< the PNG's artifact name
   bool svg = false;                ///< also write <file stem>.svg (vector)
+  bool trajectory_over_trial = false;  ///< paths through every frame of the trial, not the window
+  std::vector<kinelab_draw::LinkName> highlight;  ///< links drawn thicker in the highlight colour
 };
 
 /// An interval for people: "1/12 s" when it is 1/n s, else its shortest text ("0.04 s").
