@@ -2,7 +2,8 @@
 // a "did you mean": a camera name under sync.spline's sync_frames, calibrate.dlt's
 // image_points and reconstruct.dlt's weights, a camera missing from sync_frames, and a
 // landmark typo in metric and event params, with a body model (model:) and without one
-// (landmark names from the input file's header).
+// (landmark names from the input file's header), and a renderer's `highlight` naming an
+// unknown landmark or link.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -223,6 +224,22 @@ TEST(ValidateDescriptions, CamerasFromADltdvHeaderAndADeepLabCutStage) {
   expect_validate_error(config, at(config, 6, "frnot") +
                                     ": error: parameter 'sync_frames' of stage 'sync' (sync.spline): unknown camera "
                                     "'frnot' (did you mean 'front'?); the inputs have cameras: cam1, cam2, front");
+}
+
+TEST(ValidateDescriptions, UnknownLandmarkOrLinkInARenderersHighlight) {
+  // render.stick's and render.four_pane's `highlight` name model links by their landmarks: a
+  // typo of a landmark, and two landmarks no link joins, fail at the parameter's line.
+  const auto stick = hurdling(true, "  - {id: pic, use: render.stick, inputs: [filter], "
+                                    "with: {highlight: [[left_hip, left_kene]]}}\n");
+  expect_validate_error(stick, at(stick, 21, "highlight") +
+                                   ": error: parameter 'highlight' of stage 'pic' (render.stick): landmark 'left_kene' "
+                                   "is not in body model 'hurdler' (did you mean 'left_knee'?)");
+  const auto four = hurdling(true, "  - {id: four, use: render.four_pane, inputs: [filter], "
+                                   "with: {at: 0.5, highlight: [[left_knee, left_ankle], [left_ankle, left_knee], "
+                                   "[left_hip, left_ankle]]}}\n");
+  expect_validate_error(four, at(four, 21, "highlight") +
+                                  ": error: parameter 'highlight' of stage 'four' (render.four_pane): no link "
+                                  "left_hip-left_ankle in body model 'hurdler' (did you mean 'left_hip-left_knee'?)");
 }
 
 }  // namespace

@@ -16,7 +16,7 @@ gtest_discover_tests(view_gui_test WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCO
 
 # The saved pictures against render.four_pane run by the test (four_pane_layout.cpp: where
 # the panes sit in its image), and the file dialogs driven through QTest.
-add_executable(view_save_test save_test.cpp ${PROJECT_SOURCE_DIR}/plugins/render/four_pane/four_pane_layout.cpp)
+add_executable(view_save_test save_test.cpp dialog_test.cpp ${PROJECT_SOURCE_DIR}/plugins/render/four_pane/four_pane_layout.cpp)
 target_include_directories(view_save_test PRIVATE ${PROJECT_SOURCE_DIR}/plugins/render/four_pane)
 target_link_libraries(view_save_test PRIVATE kinelab_view_app kinelab_test_support GTest::gtest Qt5::Test
   kinelab_warnings)

@@ -16,12 +16,14 @@
 
 namespace kinelab_view_test {
 
-inline QApplication& app() {
+// The test's main may make the QApplication on its stack (then it goes before Qt's own statics
+// at exit: a test that opened a QFileDialog needs that); else one is made here, kept to exit.
+inline void app() {
+  if (QApplication::instance()) return;
   static int argc = 1;
   static char name[] = "view_gui_test";
   static char* argv[] = {name, nullptr};
   static QApplication a(argc, argv);
-  return a;
 }
 
 // Shown and made the active window: Qt matches shortcuts only in the active window, and

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <string>
 
+#include <QApplication>
 #include <QImage>
 #include <QTest>
 
@@ -236,5 +237,8 @@ TEST_F(ViewSave, TheCommandLinesSaveDrawsTheFourPanesFittedToTheTrial) {
 
 int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
+  // On the stack: destroyed before Qt's statics, which the file dialogs' icons use (a static
+  // QApplication outliving them crashes at exit).
+  QApplication app(argc, argv);
   return RUN_ALL_TESTS();
 }

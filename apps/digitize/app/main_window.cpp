@@ -402,7 +402,9 @@ void MainWindow::start_tracking() {
 void MainWindow::stop_tracking() { tracker_.cancel(); }
 
 void MainWindow::open_frames_dialog() {
-  const QString folder = QFileDialog::getExistingDirectory(this, "Open a folder of frames");
+  // Qt's own dialogs on every desktop (the ones the GUI tests drive), not the platform's.
+  const QString folder = QFileDialog::getExistingDirectory(this, "Open a folder of frames", QString(),
+                                                           QFileDialog::ShowDirsOnly | QFileDialog::DontUseNativeDialog);
   if (folder.isEmpty()) return;
   try {
     const auto previous = sequence_.frame_count;
@@ -420,7 +422,8 @@ void MainWindow::open_frames_dialog() {
 
 void MainWindow::open_points_dialog() {
   const QString file = QFileDialog::getOpenFileName(this, "Open points for correction", QString(),
-                                                    "2D points (*.csv);;All files (*)");
+                                                    "2D points (*.csv);;All files (*)", nullptr,
+                                                    QFileDialog::DontUseNativeDialog);
   if (file.isEmpty()) return;
   tracker_.cancel();
   tracker_.wait();
@@ -438,7 +441,7 @@ void MainWindow::open_points_dialog() {
 
 void MainWindow::save_as_dialog() {
   const QString file = QFileDialog::getSaveFileName(this, "Save points as", QString::fromStdString(options_.out.string()),
-                                                    "2D points (*.csv)");
+                                                    "2D points (*.csv)", nullptr, QFileDialog::DontUseNativeDialog);
   if (file.isEmpty()) return;
   options_.out = file.toStdString();
   source_.points_csv = std::filesystem::absolute(options_.out);

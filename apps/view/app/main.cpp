@@ -94,8 +94,12 @@ int main(int argc, char** argv) {
       const kinelab::render::PaneSize whole = single ? kinelab::render::PaneSize{1600, 900}
                                                      : kinelab::render::PaneSize{1600, 1200};
       const kinelab::render::PaneSize pane = single ? whole : kinelab::render::PaneSize{800, 600};
-      kinelab_view::SavedView saved{orbit.view(), kinelab_view::fit_zoom(scene.points, orbit.view(), pane), frame,
-                                    whole.width_px, whole.height_px};
+      kinelab_view::SavedView saved;
+      saved.view = orbit.view();
+      saved.zoom = kinelab_view::fit_zoom(scene.points, orbit.view(), pane);
+      saved.frame = frame;
+      saved.width_px = whole.width_px;
+      saved.height_px = whole.height_px;
       saved.four_panes = !single;
       const kinelab::render::Plane planes[3] = {kinelab::render::Plane::sagittal, kinelab::render::Plane::frontal,
                                                 kinelab::render::Plane::transverse};

@@ -243,7 +243,12 @@ void MainWindow::save_view(const std::filesystem::path& file) {
 
 SavedView MainWindow::saved_view() const {
   const StickPane* p = panes_[3];
-  SavedView saved{p->view(), p->zoom(), clock_ ? clock_->frame() : 0, p->width(), p->height()};
+  SavedView saved;
+  saved.view = p->view();
+  saved.zoom = p->zoom();
+  saved.frame = clock_ ? clock_->frame() : 0;
+  saved.width_px = p->width();
+  saved.height_px = p->height();
   saved.four_panes = four_->isChecked();
   if (saved.four_panes) {  // the picture is the grid of the four panes
     saved.width_px = grid_->width();
@@ -256,9 +261,12 @@ SavedView MainWindow::saved_view() const {
 }
 
 void MainWindow::open_dialog(bool folder) {
-  const QString chosen = folder ? QFileDialog::getExistingDirectory(this, tr("Open run folder"))
-                                : QFileDialog::getOpenFileName(this, tr("Open points file"), {},
-                                                               tr("3D points (*.csv *.c3d);;All files (*)"));
+  // Qt's own dialog on every desktop (the same one the GUI tests drive), not the platform's.
+  const QString chosen =
+      folder ? QFileDialog::getExistingDirectory(this, tr("Open run folder"), {},
+                                                 QFileDialog::ShowDirsOnly | QFileDialog::DontUseNativeDialog)
+             : QFileDialog::getOpenFileName(this, tr("Open points file"), {}, tr("3D points (*.csv *.c3d);;All files (*)"),
+                                            nullptr, QFileDialog::DontUseNativeDialog);
   if (chosen.isEmpty()) return;
   try {
     open_target(chosen.toStdString());
@@ -270,7 +278,8 @@ void MainWindow::open_dialog(bool folder) {
 void MainWindow::save_dialog(bool svg) {
   const QString chosen = QFileDialog::getSaveFileName(this, svg ? tr("Save view as SVG") : tr("Save view as PNG"),
                                                       svg ? "view.svg" : "view.png",
-                                                      svg ? tr("SVG (*.svg)") : tr("PNG (*.png)"));
+                                                      svg ? tr("SVG (*.svg)") : tr("PNG (*.png)"), nullptr,
+                                                      QFileDialog::DontUseNativeDialog);
   if (chosen.isEmpty()) return;
   try {
     save_view(chosen.toStdString());

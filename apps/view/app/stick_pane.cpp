@@ -63,7 +63,16 @@ kinelab::render::View StickPane::view() const {
 
 kinelab::render::Zoom StickPane::zoom() const {
   if (zoom_) return *zoom_;
+  if (empty()) return {Eigen::Vector3d::Zero(), 1.0};  // nothing open: any zoom draws nothing
   return fit_zoom(scene_->points, view(), {std::max(1, width()), std::max(1, height())});
+}
+
+bool StickPane::empty() const {
+  const auto& pts = scene_->points;
+  for (Eigen::Index f = 0; f < pts.frames(); ++f)
+    for (Eigen::Index l = 0; l < pts.landmark_count(); ++l)
+      if (pts.has(f, l)) return false;
+  return true;
 }
 
 kinelab::render::Viewport StickPane::viewport() const {

@@ -35,6 +35,8 @@ class StickPane : public QWidget {
   bool free() const { return plane_ == kinelab::render::Plane::invalid; }
   const Orbit& orbit() const { return orbit_; }
   kinelab::render::View view() const;
+  /// True when no landmark is present in any frame (nothing is open yet).
+  bool empty() const;
   /// The zoom shown: the rubber band's, or the whole trial fitted.
   kinelab::render::Zoom zoom() const;
   /// The Viewport the pane draws with at its current size.
