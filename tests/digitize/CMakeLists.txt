@@ -17,3 +17,11 @@ target_link_libraries(digitize_gui_test PRIVATE kinelab_digitize_app kinelab_tes
 add_dependencies(digitize_gui_test kinelab input_images input_video input_points2d input_dltdv input_deeplabcut)
 gtest_discover_tests(digitize_gui_test WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_MODE PRE_TEST
   PROPERTIES TIMEOUT 120 LABELS gui)
+
+# The File menu's dialogs driven through QTest (its own main: the QApplication on its stack).
+add_executable(digitize_dialog_test dialog_test.cpp)
+target_link_libraries(digitize_dialog_test PRIVATE kinelab_digitize_app kinelab_test_support GTest::gtest Qt5::Test
+  kinelab_warnings)
+add_dependencies(digitize_dialog_test kinelab input_images input_points2d)
+gtest_discover_tests(digitize_dialog_test WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_MODE PRE_TEST
+  PROPERTIES TIMEOUT 120 LABELS gui)

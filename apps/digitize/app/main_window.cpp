@@ -172,7 +172,8 @@ void MainWindow::build_actions() {
   add(file, "Open &frames (folder or video)...", QKeySequence::Open, [this] { open_frames_dialog(); });
   add(file, "Open &points for correction (CSV, DLTdv, DeepLabCut)...", QKeySequence("Ctrl+Shift+O"),
       [this] { open_points_dialog(); });
-  add(file, "Save points &as...", QKeySequence::SaveAs, [this] { save_as_dialog(); });
+  // Not QKeySequence::SaveAs: it has no key on a plain X11 desktop (no GNOME/KDE theme).
+  add(file, "Save points &as...", QKeySequence("Ctrl+Shift+S"), [this] { save_as_dialog(); });
   file->addSeparator();
   add(file, "&Quit", QKeySequence::Quit, [this] { close(); });
 
