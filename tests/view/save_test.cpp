@@ -113,14 +113,14 @@ long trajectory_pixels(const QImage& img) {
 
 // In every pane where the link is drawn at least 12 px long, the colours around its projected
 // midpoint (the same Viewport render.four_pane draws with: the pane's view, its zoom centre,
-// the one width, the layout's pane). Returns {panes checked, panes orange there}.
+// the one width, the layout's pane). Returns {panes checked, panes with the highlight there}.
 std::pair<int, int> highlight_at_midpoints(const QImage& img, const kinelab_view::Scene& scene, Eigen::Index frame,
                                            const FourPaneRequest& r, const char* const link[2]) {
   const auto layout = kinelab_four_pane::four_pane_layout(img.width(), img.height());
   const kr::View views[4] = {kr::plane_view(kr::Plane::sagittal), kr::plane_view(kr::Plane::frontal),
                              kr::plane_view(kr::Plane::transverse), kr::View::from_degrees(r.phi_deg, r.theta_deg)};
   const auto a = *scene.points.landmark_index(link[0]), b = *scene.points.landmark_index(link[1]);
-  int checked = 0, orange = 0;
+  int checked = 0, highlighted = 0;
   for (std::size_t k = 0; k < 4; ++k) {
     const auto& pane = layout.panes[k];
     const kr::Viewport vp(views[k], {r.zooms[k].centre_m, r.width_m()}, pane.size());
@@ -129,19 +129,19 @@ std::pair<int, int> highlight_at_midpoints(const QImage& img, const kinelab_view
     ++checked;
     const Eigen::Vector2d mid = 0.5 * (seg->a + seg->b);
     const QPoint px(pane.x + static_cast<int>(std::lround(mid.x())), pane.y + static_cast<int>(std::lround(mid.y())));
-    // #ff9600 within 12 levels (12 keeps the nearest other colour, the path colour #ff7f0e,
-    // 23 levels of green away, out) on at least 3 pixels within 3 px of the midpoint: the line
+    // #00c0c0 within 12 levels (12 keeps the nearest other colours out: the left side's
+    // #1f77b4 is 31 levels of red away, the path colour #2ca02c 44) on at least 3 pixels within 3 px of the midpoint: the line
     // is 6.5 px wide at 1600 px (4 px in the window's 1100 px picture), and the events' leader
     // lines and labels, drawn over the links, may cover the midpoint itself.
     int near = 0;
     for (int dy = -3; dy <= 3; ++dy)
       for (int dx = -3; dx <= 3; ++dx) {
         const QPoint q = px + QPoint(dx, dy);
-        near += img.valid(q) && near_colour(img.pixel(q), 0xff, 0x96, 0x00, 12);
+        near += img.valid(q) && near_colour(img.pixel(q), 0x00, 0xc0, 0xc0, 12);
       }
-    orange += near >= 3;
+    highlighted += near >= 3;
   }
-  return {checked, orange};
+  return {checked, highlighted};
 }
 
 TEST_F(ViewSave, FourPanesSavedAreRenderFourPanesPictureOfTheShownFrameViewsZoomsPathsAndPicks) {
@@ -184,11 +184,11 @@ TEST_F(ViewSave, FourPanesSavedAreRenderFourPanesPictureOfTheShownFrameViewsZoom
   EXPECT_EQ(differing_pixels(saved, expected, 2), 0);
 
   EXPECT_GT(trajectory_pixels(saved), 2000) << "the landmarks' paths";
-  const auto [checked, orange] = highlight_at_midpoints(saved, w.scene(), frame, r, kShank);
+  const auto [checked, shank] = highlight_at_midpoints(saved, w.scene(), frame, r, kShank);
   EXPECT_GE(checked, 3);
-  EXPECT_EQ(orange, checked) << "the picked shank in the highlight colour at its midpoint";
-  const auto [thigh_checked, thigh_orange] = highlight_at_midpoints(saved, w.scene(), frame, r, kThigh);
-  EXPECT_EQ(thigh_orange, thigh_checked);
+  EXPECT_EQ(shank, checked) << "the picked shank in the highlight colour at its midpoint";
+  const auto [thigh_checked, thigh] = highlight_at_midpoints(saved, w.scene(), frame, r, kThigh);
+  EXPECT_EQ(thigh, thigh_checked);
 
   // Trajectories off, nothing picked: no path pixels, the shank in its side's colour.
   QTest::keyClick(&w, Qt::Key_T);
@@ -197,9 +197,9 @@ TEST_F(ViewSave, FourPanesSavedAreRenderFourPanesPictureOfTheShownFrameViewsZoom
   w.save_view(plain);
   const QImage off(QString::fromStdString(plain.string()));
   EXPECT_LT(trajectory_pixels(off), 50) << "paths drawn with the trajectories off";
-  const auto [off_checked, off_orange] = highlight_at_midpoints(off, w.scene(), frame, r, kShank);
+  const auto [off_checked, off_shank] = highlight_at_midpoints(off, w.scene(), frame, r, kShank);
   EXPECT_GE(off_checked, 3);
-  EXPECT_EQ(off_orange, 0);
+  EXPECT_EQ(off_shank, 0);
 }
 
 TEST_F(ViewSave, TheCommandLinesSaveDrawsTheFourPanesFittedToTheTrial) {
@@ -229,7 +229,7 @@ TEST_F(ViewSave, TheCommandLinesSaveDrawsTheFourPanesFittedToTheTrial) {
   EXPECT_GT(trajectory_pixels(saved), 2000);
   long highlight = 0;  // the events' labels may veil a midpoint here: the colour is counted
   for (int y = 0; y < saved.height(); ++y)
-    for (int x = 0; x < saved.width(); ++x) highlight += near_colour(saved.pixel(x, y), 0xff, 0x96, 0x00, 12);
+    for (int x = 0; x < saved.width(); ++x) highlight += near_colour(saved.pixel(x, y), 0x00, 0xc0, 0xc0, 12);
   EXPECT_GT(highlight, 150) << "the picked links highlighted";
 }
 

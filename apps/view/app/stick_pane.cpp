@@ -106,7 +106,7 @@ void StickPane::paintEvent(QPaintEvent*) {
       const Link& k = scene_->links[i];
       if (!pts.has(frame_, k.from) || !pts.has(frame_, k.to)) continue;
       const bool picked = std::find(selection_.begin(), selection_.end(), i) != selection_.end();
-      p.setPen(QPen(picked ? QColor(255, 150, 0) : link_colour(k), picked ? 5.0 : 2.0, Qt::SolidLine, Qt::RoundCap));
+      p.setPen(QPen(picked ? QColor(0, 192, 192) : link_colour(k), picked ? 5.0 : 2.0, Qt::SolidLine, Qt::RoundCap));
       line(pts.at(frame_, k.from), pts.at(frame_, k.to));
     }
     p.setPen(Qt::NoPen);

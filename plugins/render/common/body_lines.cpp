@@ -39,7 +39,7 @@ const char* side_tint(Side side) {
   }
 }
 
-const char* highlight_colour() { return "#ff9600"; }
+const char* highlight_colour() { return "#00c0c0"; }
 
 const char* trajectory_colour(std::size_t k) {
   static constexpr std::array<const char*, 5> colours{"#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#e377c2"};

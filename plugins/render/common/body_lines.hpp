@@ -27,8 +27,9 @@ const char* trajectory_colour(std::size_t k);
 /// A light tint of a side's colour (centre: dark grey), for lines that must not be taken for
 /// a plotted series of the side's colour (render.plot's event lines).
 const char* side_tint(Side side);
-/// The colour of a highlighted link (the `highlight` parameter), "#ff9600" (orange, the
-/// viewer's colour for picked links), and how much thicker than a side's line it is drawn.
+/// The colour of a highlighted link (the `highlight` parameter), "#00c0c0" (cyan: no side's,
+/// path's or text's colour; the viewer's for picked links), and how much thicker than a side's
+/// line it is drawn.
 const char* highlight_colour();
 constexpr double kHighlightWidthFactor = 2.5;
 

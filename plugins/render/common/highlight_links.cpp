@@ -11,7 +11,7 @@ using kinelab::Value;
 
 kinelab::ParamSpec highlight_param_spec() {
   return kinelab::ParamSpec::any("highlight",
-                                 "Links drawn thicker in orange (#ff9600) with a legend entry, each named by its "
+                                 "Links drawn thicker in cyan (#00c0c0) with a legend entry, each named by its "
                                  "two landmarks (either order): [[left_hip, left_knee], [left_knee, left_ankle]]")
       .def(Value(Value::List{}));
 }

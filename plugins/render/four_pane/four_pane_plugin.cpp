@@ -93,7 +93,7 @@ class FourPanePlugin final : public kinelab::Plugin {
                "and time) in each pane that shows that place; the artifact's description lists them. `zoom_centres` "
                "with `width_m` puts each pane's centre at a given lab point (the viewer's saved four panes). "
                "`trajectory` landmarks draw their paths through every frame of the trial in every pane; "
-               "`highlight` names links by their two landmarks (`[[left_hip, left_knee]]`), drawn thicker in orange "
+               "`highlight` names links by their two landmarks (`[[left_hip, left_knee]]`), drawn thicker in cyan "
                "over the others, with a legend entry.",
         .inputs = {{"points", kinelab::DataKind::points3d, kinelab::Multiplicity::one, "3D landmarks"},
                    {"events", kinelab::DataKind::events, kinelab::Multiplicity::many,

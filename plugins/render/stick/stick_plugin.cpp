@@ -88,7 +88,7 @@ class StickPlugin final : public kinelab::Plugin {
                "phi 45, theta -45) or a fixed `plane`. Left-side links (both landmarks left_*) are blue, right "
                "ones red, the rest grey; `trajectory` landmarks draw their paths through every frame of the "
                "window (`trajectory_over: trial`: through every frame of the trial). `highlight` names links by their "
-               "two landmarks (`[[left_hip, left_knee], [left_knee, left_ankle]]`); they are drawn thicker in orange "
+               "two landmarks (`[[left_hip, left_knee], [left_knee, left_ankle]]`); they are drawn thicker in cyan "
                "over the others, with a legend entry. The picture fits every drawn frame, or zooms on `zoom_centre` or on the mean position "
                "of the `follow` landmark with `zoom_width_m` (Fig. 10). Every line is projected, zoomed and "
                "clipped to the pane (Cohen-Sutherland) before it is drawn. `from`/`to` are times in s or, with "
