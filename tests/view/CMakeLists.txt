@@ -14,10 +14,13 @@ add_dependencies(view_gui_test kinelab kinelab_view input_points3d input_c3d ren
 gtest_discover_tests(view_gui_test WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_MODE PRE_TEST
   PROPERTIES TIMEOUT 300 LABELS gui)
 
-# The saved pictures against render.four_pane run by the test (four_pane_layout.cpp: where
-# the panes sit in its image), and the file dialogs driven through QTest.
-add_executable(view_save_test save_test.cpp dialog_test.cpp ${PROJECT_SOURCE_DIR}/plugins/render/four_pane/four_pane_layout.cpp)
-target_include_directories(view_save_test PRIVATE ${PROJECT_SOURCE_DIR}/plugins/render/four_pane)
+# The saved pictures against render.four_pane run by the test (four_pane_layout.cpp and
+# canvas_layout.cpp: where the panes sit in the renderers' images), and the file dialogs
+# driven through QTest.
+add_executable(view_save_test save_test.cpp dialog_test.cpp ${PROJECT_SOURCE_DIR}/plugins/render/four_pane/four_pane_layout.cpp
+  ${PROJECT_SOURCE_DIR}/plugins/render/common/canvas_layout.cpp)
+target_include_directories(view_save_test PRIVATE ${PROJECT_SOURCE_DIR}/plugins/render/four_pane
+  ${PROJECT_SOURCE_DIR}/plugins/render/common)
 target_link_libraries(view_save_test PRIVATE kinelab_view_app kinelab_test_support GTest::gtest Qt5::Test
   kinelab_warnings)
 add_dependencies(view_save_test kinelab kinelab_view input_points3d input_c3d render_stick render_four_pane)

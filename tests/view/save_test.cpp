@@ -4,6 +4,7 @@
 // pixels are compared with render.four_pane run by the test with parameters it builds from the
 // window's state. The highlight colour is at the picked link's projected midpoint in every
 // pane; trajectory pixels are there when the trajectories are on and not when they are off.
+// With the free view alone, render.stick's picture has the paths and the highlight.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -18,6 +19,7 @@
 #include <kinelab/data.hpp>
 #include <kinelab/render/axonometric.hpp>
 
+#include "canvas_layout.hpp"
 #include "four_pane_layout.hpp"
 #include "main_window.hpp"
 #include "plugin_stage.hpp"
@@ -97,13 +99,15 @@ long differing_pixels(const QImage& a, const QImage& b, int tolerance) {
 }
 
 bool near_colour(QRgb c, int r, int g, int b, int tolerance) {
-  return std::abs(qRed(c) - r) <= tolerance && std::abs(qGreen(c) - g) <= tolerance && std::abs(qBlue(c) - b) <= tolerance;
+  return std::abs(qRed(c) - r) <= tolerance && std::abs(qGreen(c) - g) <= tolerance &&
+         std::abs(qBlue(c) - b) <= tolerance;
 }
 
 // Pixels in the trajectory colours (body_lines.cpp: #2ca02c, #9467bd, #ff7f0e, #8c564b,
 // #e377c2), which no link, grid or text uses.
 long trajectory_pixels(const QImage& img) {
-  const int colours[5][3] = {{0x2c, 0xa0, 0x2c}, {0x94, 0x67, 0xbd}, {0xff, 0x7f, 0x0e}, {0x8c, 0x56, 0x4b}, {0xe3, 0x77, 0xc2}};
+  const int colours[5][3] = {
+      {0x2c, 0xa0, 0x2c}, {0x94, 0x67, 0xbd}, {0xff, 0x7f, 0x0e}, {0x8c, 0x56, 0x4b}, {0xe3, 0x77, 0xc2}};
   long n = 0;
   for (int y = 0; y < img.height(); ++y)
     for (int x = 0; x < img.width(); ++x)
@@ -128,11 +132,13 @@ std::pair<int, int> highlight_at_midpoints(const QImage& img, const kinelab_view
     if (!seg || (seg->b - seg->a).norm() < 12) continue;
     ++checked;
     const Eigen::Vector2d mid = 0.5 * (seg->a + seg->b);
-    const QPoint px(pane.x + static_cast<int>(std::lround(mid.x())), pane.y + static_cast<int>(std::lround(mid.y())));
+    const QPoint px(pane.x + static_cast<int>(std::lround(mid.x())),
+                    pane.y + static_cast<int>(std::lround(mid.y())));
     // #00c0c0 within 12 levels (12 keeps the nearest other colours out: the left side's
-    // #1f77b4 is 31 levels of red away, the path colour #2ca02c 44) on at least 3 pixels within 3 px of the midpoint: the line
-    // is 6.5 px wide at 1600 px (4 px in the window's 1100 px picture), and the events' leader
-    // lines and labels, drawn over the links, may cover the midpoint itself.
+    // #1f77b4 is 31 levels of red away, the path colour #2ca02c 44), on at least 3 pixels
+    // within 3 px of the midpoint: the line is 6.5 px wide at 1600 px (4 px in the window's
+    // 1100 px picture), and lines drawn over the links (the events' leader lines) may cross
+    // the midpoint itself.
     int near = 0;
     for (int dy = -3; dy <= 3; ++dy)
       for (int dx = -3; dx <= 3; ++dx) {
@@ -158,7 +164,8 @@ TEST_F(ViewSave, FourPanesSavedAreRenderFourPanesPictureOfTheShownFrameViewsZoom
   // A rubber band in the sagittal pane: its zoom differs from the others'.
   auto* sagittal = w.pane(0);
   QTest::mousePress(sagittal, Qt::RightButton, Qt::NoModifier, QPoint(sagittal->width() / 5, sagittal->height() / 5));
-  QTest::mouseRelease(sagittal, Qt::RightButton, Qt::NoModifier, QPoint(sagittal->width() * 4 / 5, sagittal->height() * 4 / 5));
+  QTest::mouseRelease(sagittal, Qt::RightButton, Qt::NoModifier,
+                      QPoint(sagittal->width() * 4 / 5, sagittal->height() * 4 / 5));
   QTest::keyClick(&w, Qt::Key_T);  // trajectories on, through the window's shortcut
   QTest::qWait(50);
 
@@ -231,6 +238,49 @@ TEST_F(ViewSave, TheCommandLinesSaveDrawsTheFourPanesFittedToTheTrial) {
   for (int y = 0; y < saved.height(); ++y)
     for (int x = 0; x < saved.width(); ++x) highlight += near_colour(saved.pixel(x, y), 0x00, 0xc0, 0xc0, 12);
   EXPECT_GT(highlight, 150) << "the picked links highlighted";
+}
+
+TEST_F(ViewSave, TheFreeViewAloneIsRenderSticksPictureWithThePathsAndTheHighlight) {
+  // The points file with the model (no events, as above); the free view alone: render.stick.
+  MainWindow w;
+  w.open_target(run_dir() / "points3d.csv", kinelab::test::source_dir() / "configs/models/hurdler.yaml");
+  w.set_four_panes(false);
+  ASSERT_TRUE(kinelab_view_test::show_active(w));
+  auto* pane = w.free_pane();
+  pane->set_orbit({-40, 15});
+  const Eigen::Index frame = w.scene().points.frames() / 2;
+  w.show_frame_of_clock(frame);
+  w.pick_by_names(std::string(kThigh[0]) + "-" + kThigh[1] + "," + kShank[0] + "-" + kShank[1]);
+  const fs::path plain = dir_->path() / "free-plain.png", marked = dir_->path() / "free-marked.png";
+  w.set_trajectories(false);
+  QTest::keyClick(&w, Qt::Key_Escape);  // no pick
+  w.save_view(plain);
+  w.pick_by_names(std::string(kThigh[0]) + "-" + kThigh[1] + "," + kShank[0] + "-" + kShank[1]);
+  w.set_trajectories(true);
+  w.save_view(marked);
+  const QImage off(QString::fromStdString(plain.string())), on(QString::fromStdString(marked.string()));
+  ASSERT_FALSE(on.isNull());
+  EXPECT_LT(trajectory_pixels(off), 50);
+  EXPECT_GT(trajectory_pixels(on), 2000) << "the paths through the whole trial, not one frame's window";
+  // render.stick's pane inside its image (canvas_layout), the free pane's view and zoom.
+  const auto layout = kinelab_draw::canvas_layout(on.width(), on.height());
+  const kr::Viewport vp(pane->view(), pane->zoom(), layout.pane());
+  for (const auto* link : {kThigh, kShank}) {
+    const auto& pts = w.scene().points;
+    const auto seg = vp.line(pts.at(frame, *pts.landmark_index(link[0])), pts.at(frame, *pts.landmark_index(link[1])));
+    ASSERT_TRUE(seg && (seg->b - seg->a).norm() > 12) << link[0];
+    const Eigen::Vector2d mid = 0.5 * (seg->a + seg->b);
+    const QPoint px(layout.left + static_cast<int>(std::lround(mid.x())),
+                    layout.top + static_cast<int>(std::lround(mid.y())));
+    int lit = 0, lit_off = 0;  // highlight-coloured pixels within 3 px (as highlight_at_midpoints)
+    for (int dy = -3; dy <= 3; ++dy)
+      for (int dx = -3; dx <= 3; ++dx) {
+        lit += near_colour(on.pixel(px + QPoint(dx, dy)), 0x00, 0xc0, 0xc0, 12);
+        lit_off += near_colour(off.pixel(px + QPoint(dx, dy)), 0x00, 0xc0, 0xc0, 12);
+      }
+    EXPECT_GE(lit, 3) << link[0] << "-" << link[1] << " highlighted at its midpoint";
+    EXPECT_EQ(lit_off, 0) << "not picked, not highlighted";
+  }
 }
 
 }  // namespace

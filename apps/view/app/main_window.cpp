@@ -265,8 +265,9 @@ void MainWindow::open_dialog(bool folder) {
   const QString chosen =
       folder ? QFileDialog::getExistingDirectory(this, tr("Open run folder"), {},
                                                  QFileDialog::ShowDirsOnly | QFileDialog::DontUseNativeDialog)
-             : QFileDialog::getOpenFileName(this, tr("Open points file"), {}, tr("3D points (*.csv *.c3d);;All files (*)"),
-                                            nullptr, QFileDialog::DontUseNativeDialog);
+             : QFileDialog::getOpenFileName(this, tr("Open points file"), {},
+                                            tr("3D points (*.csv *.c3d);;All files (*)"), nullptr,
+                                            QFileDialog::DontUseNativeDialog);
   if (chosen.isEmpty()) return;
   try {
     open_target(chosen.toStdString());

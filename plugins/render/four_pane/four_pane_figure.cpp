@@ -90,9 +90,9 @@ FourPaneFigure build_four_pane_figure(const kinelab::Points3D& points, const kin
     const kr::Axonometric projection(views[k]);
     const Eigen::Vector2d c = (extents[k].lo + extents[k].hi) / 2;
     // The lab point projecting onto c at depth 0: eq. 3's matrix is orthonormal.
-    const Eigen::Vector3d centre = settings.zoom_centres
-                                       ? (*settings.zoom_centres)[k]
-                                       : Eigen::Vector3d(projection.matrix.transpose() * Eigen::Vector3d(c.x(), c.y(), 0.0));
+    const Eigen::Vector3d centre =
+        settings.zoom_centres ? (*settings.zoom_centres)[k]
+                              : Eigen::Vector3d(projection.matrix.transpose() * Eigen::Vector3d(c.x(), c.y(), 0.0));
     const kr::Viewport viewport(views[k], {centre, fig.width_m}, layout.panes[k].size());
     PaneFigure& pane = fig.panes[k];
     pane.title = pane_title(k, settings);
