@@ -63,7 +63,16 @@ kinelab::render::View StickPane::view() const {
 
 kinelab::render::Zoom StickPane::zoom() const {
   if (zoom_) return *zoom_;
+  if (empty()) return {Eigen::Vector3d::Zero(), 1.0};  // nothing open: any zoom draws nothing
   return fit_zoom(scene_->points, view(), {std::max(1, width()), std::max(1, height())});
+}
+
+bool StickPane::empty() const {
+  const auto& pts = scene_->points;
+  for (Eigen::Index f = 0; f < pts.frames(); ++f)
+    for (Eigen::Index l = 0; l < pts.landmark_count(); ++l)
+      if (pts.has(f, l)) return false;
+  return true;
 }
 
 kinelab::render::Viewport StickPane::viewport() const {
@@ -97,7 +106,7 @@ void StickPane::paintEvent(QPaintEvent*) {
       const Link& k = scene_->links[i];
       if (!pts.has(frame_, k.from) || !pts.has(frame_, k.to)) continue;
       const bool picked = std::find(selection_.begin(), selection_.end(), i) != selection_.end();
-      p.setPen(QPen(picked ? QColor(255, 150, 0) : link_colour(k), picked ? 5.0 : 2.0, Qt::SolidLine, Qt::RoundCap));
+      p.setPen(QPen(picked ? QColor(0, 192, 192) : link_colour(k), picked ? 5.0 : 2.0, Qt::SolidLine, Qt::RoundCap));
       line(pts.at(frame_, k.from), pts.at(frame_, k.to));
     }
     p.setPen(Qt::NoPen);
