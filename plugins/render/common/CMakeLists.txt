@@ -2,8 +2,8 @@
 # of kinelab::render: `from`/`to`/`at` time bounds (times or events), body sides and their
 # colours, the links of one frame, axis ticks, the shared view parameters, the fitted zoom, the
 # stick-picture canvas (one window kept across an animation's frames), Context2D painting
-# helpers, the event lists merged and marked (dots, stacked labels), PNG/SVG/RGB output and
-# the X server check. Static and position-independent: linked into each plugin module.
+# helpers, the event lists merged and marked (dots, stacked labels), the CPU Context2D device
+# (exact-coverage rasteriser, FreeType text) for PNG/RGB, PNG/SVG output and the X server check. Static and position-independent: linked into each plugin module.
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel RenderingCore RenderingOpenGL2
   RenderingFreeType RenderingContext2D RenderingContextOpenGL2 RenderingGL2PSOpenGL2
   IOExportGL2PS IOImage)
@@ -13,6 +13,7 @@ find_package(ZLIB REQUIRED)
 add_library(kinelab_render_draw STATIC
   time_bound.cpp frame_sampling.cpp picture_params.cpp view_settings.cpp body_lines.cpp axis_ticks.cpp zoom_fit.cpp canvas_layout.cpp
   context_paint.cpp context_output.cpp stick_canvas.cpp x_display.cpp
+  coverage_raster.cpp stroke_geometry.cpp text_bitmaps.cpp raster_device_2d.cpp raster_painter.cpp
   event_marks.cpp label_stacking.cpp event_paint.cpp)
 set_target_properties(kinelab_render_draw PROPERTIES
   POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)

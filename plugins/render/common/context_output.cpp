@@ -20,6 +20,8 @@
 
 #include <kinelab/error.hpp>
 
+#include "raster_painter.hpp"
+
 namespace kinelab_draw {
 
 namespace {
@@ -135,10 +137,16 @@ void write_rgb_png(const RgbImage& image, const std::filesystem::path& png_path,
 
 void render_context_item(vtkContextItem* item, int width_px, int height_px, const std::filesystem::path& png_path,
                          const std::filesystem::path& svg_path, const std::string& title) {
-  ContextWindow window(item, width_px, height_px);
-  window.render();
-  if (!png_path.empty()) write_window_png(window.window(), png_path);
-  if (!svg_path.empty()) write_window_svg(window.window(), svg_path, title);
+  if (!png_path.empty()) {
+    RasterPainter raster(item, width_px, height_px);
+    raster.render();
+    write_rgb_png(raster.image(), png_path);
+  }
+  if (!svg_path.empty()) {
+    ContextWindow window(item, width_px, height_px);
+    window.render();
+    write_window_svg(window.window(), svg_path, title);
+  }
 }
 
 }  // namespace kinelab_draw

@@ -1,22 +1,19 @@
 #pragma once
-// Renders one Context2D item offscreen (an X server is needed: x_display.hpp) on a white
-// background and writes it as PNG and/or vector SVG (gl2ps exports Context2D lines and text
-// as SVG elements; ../shared/howto/graphics-on-this-machine.md).
+// Output of Context2D items on a white background: an offscreen OpenGL window (an X server
+// is needed: x_display.hpp) for vector SVG (gl2ps exports Context2D lines and text as SVG
+// elements; ../shared/howto/graphics-on-this-machine.md) and render.plot's charts, the PNG
+// writer, and render_context_item, whose PNG is painted on the CPU (raster_painter.hpp).
 #include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "rgb_image.hpp"
+
 class vtkContextItem;
 class vtkRenderWindow;
 
 namespace kinelab_draw {
-
-/// RGB pixels, 3 bytes a pixel, rows from the TOP (as PNG files and ffmpeg's rawvideo).
-struct RgbImage {
-  int width_px = 0, height_px = 0;
-  std::vector<unsigned char> rgb;  ///< width_px * height_px * 3
-};
 
 /// An offscreen window that shows one Context2D item on white. It is kept and rendered again
 /// for every frame of an animation: building the window, its OpenGL context and the
@@ -45,9 +42,9 @@ class ContextWindow {
 /// run-length strategy). Throws kinelab::DataError when it cannot.
 void write_rgb_png(const RgbImage& image, const std::filesystem::path& png_path, int compression = 6);
 
-/// Renders `item` in a `width_px` x `height_px` window and writes a PNG at `png_path` and an
-/// SVG titled `title` at `svg_path`, each only when its path is not empty. Throws
-/// kinelab::DataError when VTK cannot write a file.
+/// Draws `item` at `width_px` x `height_px` and writes a PNG at `png_path` (painted on the CPU:
+/// raster_painter.hpp) and an SVG titled `title` at `svg_path` (an OpenGL window and gl2ps),
+/// each only when its path is not empty. Throws kinelab::DataError when a file cannot be written.
 void render_context_item(vtkContextItem* item, int width_px, int height_px, const std::filesystem::path& png_path,
                          const std::filesystem::path& svg_path, const std::string& title);
 

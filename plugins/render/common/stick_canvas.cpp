@@ -13,6 +13,7 @@
 #include "context_output.hpp"
 #include "context_paint.hpp"
 #include "event_paint.hpp"
+#include "raster_painter.hpp"
 
 namespace kinelab_draw {
 
@@ -133,7 +134,8 @@ vtkStandardNewMacro(StickItem);
 
 struct StickCanvas::Parts {
   vtkNew<StickItem> item;
-  std::unique_ptr<ContextWindow> window;
+  std::unique_ptr<RasterPainter> raster;   // PNG and RGB: drawn on the CPU
+  std::unique_ptr<ContextWindow> window;   // SVG: VTK's OpenGL window and gl2ps, made when first asked for
   CanvasLayout layout;
   std::string title;
 };
@@ -141,7 +143,7 @@ struct StickCanvas::Parts {
 StickCanvas::StickCanvas(const CanvasLayout& layout, int multisamples) : parts_(std::make_unique<Parts>()) {
   parts_->layout = layout;
   parts_->item->layout = &parts_->layout;
-  parts_->window = std::make_unique<ContextWindow>(parts_->item, layout.width_px, layout.height_px, multisamples);
+  parts_->raster = std::make_unique<RasterPainter>(parts_->item, layout.width_px, layout.height_px, multisamples > 0);
 }
 
 StickCanvas::~StickCanvas() = default;
@@ -150,16 +152,19 @@ void StickCanvas::draw(const StickPicture& picture, const CanvasText& text) {
   parts_->item->figure = &picture;
   parts_->item->text = &text;
   parts_->title = text.title;
-  parts_->window->render();
+  parts_->raster->render();
 }
 
-void StickCanvas::write_png(const std::filesystem::path& png_path) const { write_window_png(parts_->window->window(), png_path); }
+void StickCanvas::write_png(const std::filesystem::path& png_path) const { write_rgb_png(parts_->raster->image(), png_path); }
 
 void StickCanvas::write_svg(const std::filesystem::path& svg_path) const {
+  if (!parts_->window)
+    parts_->window = std::make_unique<ContextWindow>(parts_->item, parts_->layout.width_px, parts_->layout.height_px);
+  parts_->window->render();
   write_window_svg(parts_->window->window(), svg_path, parts_->title);
 }
 
-void StickCanvas::read_rgb(RgbImage& out) const { parts_->window->read_rgb(out); }
+void StickCanvas::read_rgb(RgbImage& out) const { out = parts_->raster->image(); }
 
 void draw_stick_picture(const StickPicture& picture, const CanvasLayout& layout, const CanvasText& text,
                         const std::filesystem::path& png_path, const std::filesystem::path& svg_path) {

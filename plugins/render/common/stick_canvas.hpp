@@ -1,9 +1,10 @@
 #pragma once
-// Draws a StickPicture with VTK's Context2D API offscreen (an X server is needed: see
-// x_display.hpp): frame, axes, links by side, trajectories, titles and legend. One canvas
-// keeps its window, so an animation draws every frame in it; it writes PNG, vector SVG (gl2ps
-// exports Context2D lines and text as SVG elements;
-// ../shared/howto/graphics-on-this-machine.md) or the raw RGB pixels.
+// Draws a StickPicture with VTK's Context2D API: frame, axes, links by side, trajectories,
+// titles and legend. PNG and raw RGB pixels are painted on the CPU (RasterDevice2D, no
+// window); vector SVG through VTK's OpenGL window and gl2ps (an X server is needed: see
+// x_display.hpp; gl2ps exports Context2D lines and text as SVG elements,
+// ../shared/howto/graphics-on-this-machine.md). One canvas keeps its pixels and fonts, so an
+// animation draws every frame in it.
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -25,7 +26,7 @@ struct CanvasText {
 /// An offscreen stick-picture canvas of one layout.
 class StickCanvas {
  public:
-  /// `multisamples` as ContextWindow's.
+  /// `multisamples` 0: PNG/RGB without antialiasing; any other: antialiased (exact coverage).
   explicit StickCanvas(const CanvasLayout& layout, int multisamples = 8);
   ~StickCanvas();
   StickCanvas(const StickCanvas&) = delete;
