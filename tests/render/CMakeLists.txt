@@ -12,6 +12,10 @@ kinelab_add_test(render_core_test SOURCES
   follow_test.cpp
   LIBRARIES kinelab::render)
 
+# The CPU Context2D device (plugins/render/common/raster_device_2d.hpp) against closed forms:
+# ink = area for lines, rectangles, discs; clipping; alpha; text inside its bounds. No display.
+kinelab_add_test(raster_device_test SOURCES raster_device_test.cpp LIBRARIES kinelab_render_draw)
+
 # render.stick (plugins/render/stick) through the testing kit, and configs/hurdling.yaml (the
 # stock run, Figs 8-12) through the CLI. The testing-kit tests render with VTK under an X server
 # (xvfb-run; scripts/test does); the CLI runs start without a display (the host starts Xvfb).

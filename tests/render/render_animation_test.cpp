@@ -84,9 +84,12 @@ TEST_F(RenderAnimation, WritesOnePngPerFrameEachAnArtifactWithItsTimeAndFrame) {
     const st::Image image = st::read_png(dir_ / name);
     EXPECT_EQ(image.width, 800);
     EXPECT_EQ(image.height, 450);
-    // Not blank: both sides' links in the pane (one frame: two legs ~150 px long, 1.8 px wide).
-    EXPECT_GT(st::count(image, blue, l.left, l.top, x1, y1), 10) << name;
-    EXPECT_GT(st::count(image, red, l.left, l.top, x1, y1), 10) << name;
+    // Not blank: both sides' links in the pane (one frame: two legs ~150 px long, 1.2 px wide
+    // at this size). Counted as ink of the side's colour at least half strength: a vertical
+    // 1.2 px line between two pixel columns covers each about half, with exact-area
+    // antialiasing no pixel of it has the pure colour.
+    EXPECT_GT(st::count_ink(image, blue, 0.5, l.left, l.top, x1, y1), 10) << name;
+    EXPECT_GT(st::count_ink(image, red, 0.5, l.left, l.top, x1, y1), 10) << name;
     EXPECT_LT(st::count(image, "#ffffff", 0, 0, 800, 450), 800 * 450 * 99 / 100) << name;
   }
   EXPECT_FALSE(std::filesystem::exists(dir_ / "animation.mp4"));

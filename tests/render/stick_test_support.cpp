@@ -48,6 +48,24 @@ int count(const Image& image, const char* hex, int x0, int y0, int x1, int y1) {
   return n;
 }
 
+int count_ink(const Image& image, const char* hex, double min_share, int x0, int y0, int x1, int y1) {
+  const unsigned long v = std::strtoul(hex + 1, nullptr, 16);
+  const double ink[3] = {static_cast<double>((v >> 16) & 255) - 255, static_cast<double>((v >> 8) & 255) - 255,
+                         static_cast<double>(v & 255) - 255};  // the colour minus white
+  const double norm = ink[0] * ink[0] + ink[1] * ink[1] + ink[2] * ink[2];
+  int n = 0;
+  for (int y = std::max(0, y0); y < std::min(image.height, y1); ++y)
+    for (int x = std::max(0, x0); x < std::min(image.width, x1); ++x) {
+      const auto& p = image.at(x, y);
+      double share = 0;  // least squares: p - white = share * (colour - white)
+      for (int c = 0; c < 3; ++c) share += (p[static_cast<std::size_t>(c)] - 255) * ink[c] / norm;
+      bool fits = share >= min_share;
+      for (int c = 0; c < 3 && fits; ++c) fits = std::abs(p[static_cast<std::size_t>(c)] - (255 + share * ink[c])) <= 6;
+      n += fits ? 1 : 0;
+    }
+  return n;
+}
+
 kinelab::BodyModel walker_model() {
   kinelab::BodyModel m;
   m.name = "walker";

@@ -30,6 +30,12 @@ bool near(const std::array<int, 3>& px, const char* hex, int tolerance = 40);
 /// Pixels of colour `hex` in [x0, x1) × [y0, y1).
 int count(const Image& image, const char* hex, int x0, int y0, int x1, int y1);
 
+/// Pixels in [x0, x1) x [y0, y1) that are "#rrggbb" blended over white with a share of at
+/// least `min_share` (0..1): an antialiased line's pixels, whose colour is share * colour +
+/// (1 - share) * white, each channel within 6 of that (8-bit rounding), so other colours and
+/// their blends do not count.
+int count_ink(const Image& image, const char* hex, double min_share, int x0, int y0, int x1, int y1);
+
 /// A body model: head, left_/right_ hip, knee, ankle; links of each leg and the pelvis.
 kinelab::BodyModel walker_model();
 
