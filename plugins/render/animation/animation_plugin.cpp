@@ -49,7 +49,6 @@ class AnimationStage final : public kinelab::Stage {
 
     kinelab_draw::require_x_server(plugin_name);  // before VTK opens a window: without X it aborts the process
     kinelab_draw::StickCanvas canvas(layout, s_.multisamples);
-    kinelab_draw::RgbImage rgb;
     const auto draw_all = [&](FfmpegPipe* video) {
       for (std::size_t k = 0; k < n; ++k) {
         const Eigen::Index row = sampling.frames[k];
@@ -57,7 +56,7 @@ class AnimationStage final : public kinelab::Stage {
                                   std::to_string(points->first_frame + row);
         text.subtitle = stamp + "   (" + std::to_string(k + 1) + " of " + std::to_string(n) + ")";
         canvas.draw(figure.frame(k), text);
-        canvas.read_rgb(rgb);
+        const kinelab_draw::RgbImage& rgb = canvas.image();
         if (s_.pngs())
           ctx.write_artifact_file(frame_file(s_.folder, k),
                                   "animation frame " + std::to_string(k + 1) + " of " + std::to_string(n) + " (PNG): " +

@@ -27,11 +27,11 @@ std::vector<ParamSpec> animation_param_specs() {
   specs.push_back(ParamSpec::string("file", "MP4 artifact name (ends in .mp4)").def("animation.mp4"));
   specs.push_back(ParamSpec::number("fps", "The video's frame rate; default the trial's (real time)")
                       .unit("Hz").range(1, 1000));
-  // Mesa's software rasteriser (llvmpipe, what Xvfb gives) spends most of a frame on the
-  // multisampled buffer: 4 samples look as smooth as the stills' 8 for 2 px lines at half the
-  // cost, 0 is several times faster with jagged lines (bench/render, docs/benchmarks.md).
-  specs.push_back(ParamSpec::integer("multisamples", "Antialiasing samples per pixel: 4 smooth, 0 none (several "
-                                                     "times faster with a software renderer)")
+  // The frames are drawn on the CPU (RasterDevice2D) with exact pixel coverage: any value
+  // above 0 gives the same smooth lines, 0 none (bench/render, docs/benchmarks.md).
+  specs.push_back(ParamSpec::integer("multisamples", "Antialiasing: 0 none (every pixel one colour), any other "
+                                                     "value smooth lines (exact pixel coverage; the count no "
+                                                     "longer matters)")
                       .range(0, 8).def(4));
   specs.push_back(ParamSpec::string("title", "Title; default: the trial (points meta trial or source_file, else the "
                                              "stage id) and the view")

@@ -23,7 +23,7 @@ struct AnimationSettings : kinelab_draw::ViewSettings {
   std::string file = "animation.mp4";  ///< the MP4's artifact name
   std::optional<double> fps;           ///< the video's frame rate (unset: the trial's)
   std::filesystem::path ffmpeg;        ///< ffmpeg found on PATH (when an MP4 is asked for)
-  int multisamples = 4;                ///< antialiasing samples a pixel (0: none, fastest)
+  int multisamples = 4;                ///< 0: no antialiasing; above 0: antialiased (exact coverage)
   bool pngs() const { return format == Format::png || format == Format::both; }
   bool mp4() const { return format == Format::mp4 || format == Format::both; }
 };

@@ -166,6 +166,8 @@ void StickCanvas::write_svg(const std::filesystem::path& svg_path) const {
 
 void StickCanvas::read_rgb(RgbImage& out) const { out = parts_->raster->image(); }
 
+const RgbImage& StickCanvas::image() const { return parts_->raster->image(); }
+
 void draw_stick_picture(const StickPicture& picture, const CanvasLayout& layout, const CanvasText& text,
                         const std::filesystem::path& png_path, const std::filesystem::path& svg_path) {
   StickCanvas canvas(layout);

@@ -37,8 +37,10 @@ class StickCanvas {
   /// The last drawing as a PNG / as an SVG titled by its text. Throw kinelab::DataError.
   void write_png(const std::filesystem::path& png_path) const;
   void write_svg(const std::filesystem::path& svg_path) const;
-  /// The last drawing's pixels, rows from the top.
+  /// The last drawing's pixels, rows from the top (a copy / the canvas's own, valid until
+  /// the next draw: an animation passes them on without copying 2.7 MB a frame).
   void read_rgb(RgbImage& out) const;
+  const RgbImage& image() const;
 
  private:
   struct Parts;                   // the Context2D item and its window
