@@ -1,7 +1,8 @@
 // render.animation: every frame of one view as a stick picture with its time stamp and frame
 // number (Yamada et al. 1987, section 3: the views of eqs 1-3, zoomed and clipped by
-// kinelab::render), drawn offscreen with VTK in one window kept for all frames, written as a
-// PNG sequence and/or an MP4 made by ffmpeg (frames piped to it, no shell).
+// kinelab::render), painted with VTK's Context2D API on the CPU (RasterDevice2D) in one
+// canvas kept for all frames, written as a PNG sequence and/or an MP4 made by ffmpeg (frames
+// piped to it, no shell).
 #include <kinelab/kinelab.hpp>
 
 #include "animation_figure.hpp"

@@ -1,5 +1,5 @@
 # render.four_pane: the paper's Fig. 9, one instant in the three fixed planes and a free
-# view, drawn offscreen with VTK's Context2D API (vector SVG through gl2ps) and written as PNG.
+# view, drawn with VTK's Context2D API (PNG painted on the CPU, vector SVG through gl2ps).
 # Shares time bounds, link lines, ticks, painting and output with render.stick through
 # kinelab_render_draw (plugins/render/common). VTK_COMPONENTS: as render.stick.
 kinelab_add_plugin(render_four_pane

@@ -1,6 +1,7 @@
 #pragma once
-// Draws a FourPaneFigure with VTK's Context2D API offscreen (an X server is needed:
-// x_display.hpp) and writes it as PNG and, optionally, vector SVG.
+// Draws a FourPaneFigure with VTK's Context2D API and writes it as PNG (painted on the CPU)
+// and, optionally, vector SVG (an OpenGL window and gl2ps: an X server is needed,
+// x_display.hpp).
 #include <filesystem>
 #include <string>
 
