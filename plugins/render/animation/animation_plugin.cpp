@@ -1,7 +1,8 @@
 // render.animation: every frame of one view as a stick picture with its time stamp and frame
 // number (Yamada et al. 1987, section 3: the views of eqs 1-3, zoomed and clipped by
-// kinelab::render), drawn offscreen with VTK in one window kept for all frames, written as a
-// PNG sequence and/or an MP4 made by ffmpeg (frames piped to it, no shell).
+// kinelab::render), painted with VTK's Context2D API on the CPU (RasterDevice2D) in one
+// canvas kept for all frames, written as a PNG sequence and/or an MP4 made by ffmpeg (frames
+// piped to it, no shell).
 #include <kinelab/kinelab.hpp>
 
 #include "animation_figure.hpp"
@@ -49,7 +50,6 @@ class AnimationStage final : public kinelab::Stage {
 
     kinelab_draw::require_x_server(plugin_name);  // before VTK opens a window: without X it aborts the process
     kinelab_draw::StickCanvas canvas(layout, s_.multisamples);
-    kinelab_draw::RgbImage rgb;
     const auto draw_all = [&](FfmpegPipe* video) {
       for (std::size_t k = 0; k < n; ++k) {
         const Eigen::Index row = sampling.frames[k];
@@ -57,7 +57,7 @@ class AnimationStage final : public kinelab::Stage {
                                   std::to_string(points->first_frame + row);
         text.subtitle = stamp + "   (" + std::to_string(k + 1) + " of " + std::to_string(n) + ")";
         canvas.draw(figure.frame(k), text);
-        canvas.read_rgb(rgb);
+        const kinelab_draw::RgbImage& rgb = canvas.image();
         if (s_.pngs())
           ctx.write_artifact_file(frame_file(s_.folder, k),
                                   "animation frame " + std::to_string(k + 1) + " of " + std::to_string(n) + " (PNG): " +
