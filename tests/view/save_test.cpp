@@ -105,13 +105,28 @@ bool near_colour(QRgb c, int r, int g, int b, int tolerance) {
 
 // Pixels in the trajectory colours (body_lines.cpp: #2ca02c, #9467bd, #ff7f0e, #8c564b,
 // #e377c2), which no link, grid or text uses.
+// A pixel of a path: one of the path colours blended over white at half strength or more
+// (the pictures are antialiased, and a path about 1 px wide leaves few pixels of the pure
+// colour), each channel within 12 levels of that blend.
+bool path_ink(QRgb p, const int (&c)[3]) {
+  const int ch[3] = {qRed(p), qGreen(p), qBlue(p)};
+  int k = 0;
+  for (int i = 1; i < 3; ++i)
+    if (c[i] < c[k]) k = i;  // the channel the colour darkens most says how much of it there is
+  const double share = (255.0 - ch[k]) / (255.0 - c[k]);
+  if (share < 0.5 || share > 1.05) return false;
+  for (int i = 0; i < 3; ++i)
+    if (std::abs(ch[i] - (255.0 - share * (255.0 - c[i]))) > 12.0) return false;
+  return true;
+}
+
 long trajectory_pixels(const QImage& img) {
   const int colours[5][3] = {
       {0x2c, 0xa0, 0x2c}, {0x94, 0x67, 0xbd}, {0xff, 0x7f, 0x0e}, {0x8c, 0x56, 0x4b}, {0xe3, 0x77, 0xc2}};
   long n = 0;
   for (int y = 0; y < img.height(); ++y)
     for (int x = 0; x < img.width(); ++x)
-      for (const auto& c : colours) n += near_colour(img.pixel(x, y), c[0], c[1], c[2], 10);
+      for (const auto& c : colours) n += path_ink(img.pixel(x, y), c);
   return n;
 }
 
