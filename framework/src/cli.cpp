@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <future>
 #include <initializer_list>
 #include <iostream>
 #include <optional>
@@ -329,6 +330,14 @@ int cmd_run(const Args& a) {
   follow_batch_parent();  // a trial of `kinelab batch` ends with its batch
   auto pipeline = load_and_validate(a, registry);
   if (!pipeline) return kExitUsage;
+  // The fingerprint hashes every input file (tens of MB in a large capture): on a thread of
+  // its own while run.json is marked in progress (disk flushes) and the stages run, so it
+  // costs no wall time where a core is free. It reads the validated pipeline, which the
+  // run only reads too, and inputs are never written.
+  auto fingerprint_job = std::async(std::launch::async, [&pipeline] {
+    FileHashCache hashes;
+    return run_fingerprint(*pipeline, hashes);
+  });
   const std::filesystem::path out_dir = a.out ? std::filesystem::path(*a.out) : std::filesystem::path("out") / pipeline->config.name;
   std::unique_ptr<OutputFolder> out;
   try {
@@ -364,13 +373,13 @@ int cmd_run(const Args& a) {
   RunSummary summary(pipeline->config.summary);
   if (!pipeline->config.summary.empty())
     options.on_stage_outputs = [&](const std::string& id, const Outputs& o) { summary.on_stage(id, o); };
-  FileHashCache hashes;
-  const RunFingerprint fingerprint = run_fingerprint(*pipeline, hashes);
   RunResult result = run_pipeline(*pipeline, *out, options, log);
+  const RunFingerprint fingerprint = fingerprint_job.get();
   // The terminal gets the error once, below; run.log gets it here.
   if (!result.ok) loggers.file_log->error("{}", result.error);
   try {
     log->flush();
+    out->begin_group();  // summary.json and run.log: flushed to disk together
     if (result.ok && !pipeline->config.summary.empty()) {
       const auto values = summary.compute();
       for (const auto& v : values)
@@ -381,6 +390,7 @@ int cmd_run(const Args& a) {
     log->flush();
     const std::string text = log_text.str();
     out->write("run.log", "", "the run's log", [&](std::ostream& s) { s << text; });
+    out->end_group();
     out->sync_folders();  // every file run.json lists is on disk before run.json is
     write_file_atomically(out->dir() / "run.json", run_record_json(*pipeline, result, *out, started, &fingerprint));
   } catch (const std::exception& e) {

@@ -14,7 +14,10 @@ constexpr std::size_t kBufferBytes = std::size_t{256} << 10;
 
 HashingFileBuf::HashingFileBuf(const std::filesystem::path& file) : buffer_(kBufferBytes) {
   fd_ = ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC | O_NOFOLLOW, 0666);
-  if (fd_ >= 0) setp(buffer_.data(), buffer_.data() + buffer_.size());
+  if (fd_ >= 0) {
+    setp(buffer_.data(), buffer_.data() + buffer_.size());
+    writeback_ = WritebackStarter(fd_);
+  }
 }
 
 HashingFileBuf::~HashingFileBuf() {
@@ -35,6 +38,7 @@ bool HashingFileBuf::write_through(const char* data, std::size_t size) {
     size -= static_cast<std::size_t>(n);
     file_pos_ += n;
   }
+  writeback_.written_up_to(file_pos_);
   return true;
 }
 
@@ -83,6 +87,7 @@ HashingFileBuf::pos_type HashingFileBuf::seekoff(off_type off, std::ios_base::se
   const off_t at = ::lseek(fd_, static_cast<off_t>(off), whence);
   if (at < 0) return pos_type(off_type(-1));
   seeked_ = true;  // the bytes are no longer hashed in file order
+  writeback_.stop();
   file_pos_ = at;
   return pos_type(off_type(at));
 }
@@ -91,13 +96,15 @@ HashingFileBuf::pos_type HashingFileBuf::seekpos(pos_type pos, std::ios_base::op
   return seekoff(off_type(pos), std::ios_base::beg, which);
 }
 
-bool HashingFileBuf::close() {
+bool HashingFileBuf::close(bool flush_to_disk) {
   if (fd_ < 0) return false;
   const bool flushed = flush_buffer();
   // The bytes reach the disk before the file counts as written (it is renamed into place next).
-  int synced = -1;
-  do synced = ::fsync(fd_);
-  while (synced != 0 && errno == EINTR);
+  int synced = 0;
+  if (flush_to_disk) {
+    do synced = ::fsync(fd_);
+    while (synced != 0 && errno == EINTR);
+  }
   const bool closed = ::close(fd_) == 0;
   fd_ = -1;
   setp(nullptr, nullptr);

@@ -3,6 +3,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <fstream>
@@ -10,6 +11,7 @@
 #include <ostream>
 #include <regex>
 #include <set>
+#include <thread>
 
 #include <kinelab/error.hpp>
 
@@ -135,47 +137,118 @@ std::filesystem::path OutputFolder::write(const std::string& relative_name, cons
                                           const std::function<void(std::ostream&)>& writer) {
   // The bytes are hashed as they are written (HashingFileBuf), not read back afterwards.
   std::optional<std::string> sha256;
-  const auto target = write_temp_then_commit(relative_name, [&](const std::filesystem::path& temp) {
+  Finished f = write_temp(relative_name, [&](const std::filesystem::path& temp, bool flush) {
     HashingFileBuf file(temp);
     if (!file.is_open()) throw Error("cannot create " + temp.string());
     std::ostream out(&file);
     writer(out);
     out.flush();
-    if (!out || !file.close()) throw Error("writing " + temp.string() + " failed (disk full?)");
+    if (!out || !file.close(flush)) throw Error("writing " + temp.string() + " failed (disk full?)");
     sha256 = file.sha256();
   });
-  return record(target, stage, description, sha256 ? *sha256 : sha256_file(target));
+  f.stage = stage;
+  f.description = description;
+  f.sha256 = std::move(sha256);
+  return commit(std::move(f));
 }
 
 std::filesystem::path OutputFolder::write_file(const std::string& relative_name, const std::string& stage,
                                                const std::string& description,
                                                const std::function<void(const std::filesystem::path&)>& writer) {
   // The writer filled the file by its path: flush it to disk before it is renamed.
-  const auto target = write_temp_then_commit(relative_name, [&](const std::filesystem::path& temp) {
+  Finished f = write_temp(relative_name, [&](const std::filesystem::path& temp, bool flush) {
     writer(temp);
-    if (std::filesystem::is_regular_file(temp)) sync_file(temp);
+    if (flush && std::filesystem::is_regular_file(temp)) sync_file(temp);
   });
-  return record(target, stage, description, sha256_file(target));
+  f.stage = stage;
+  f.description = description;
+  return commit(std::move(f));
 }
 
-std::filesystem::path OutputFolder::write_temp_then_commit(
-    const std::string& relative_name, const std::function<void(const std::filesystem::path&)>& writer) {
-  const auto target = target_for(relative_name);
+bool OutputFolder::grouping() const {
+  std::lock_guard lock(mutex_);
+  return grouping_;
+}
+
+OutputFolder::Finished OutputFolder::write_temp(
+    const std::string& relative_name, const std::function<void(const std::filesystem::path&, bool flush)>& writer) {
+  Finished f;
+  f.target = target_for(relative_name);
   std::error_code ec;
-  std::filesystem::create_directories(target.parent_path(), ec);
-  const auto temp = temp_beside(target);
-  const PendingTempFile pending(temp);
+  std::filesystem::create_directories(f.target.parent_path(), ec);
+  f.temp = temp_beside(f.target);
+  f.guard = std::make_unique<PendingTempFile>(f.temp);
   try {
-    writer(temp);
+    writer(f.temp, !grouping());
   } catch (...) {
-    std::filesystem::remove(temp, ec);
+    std::filesystem::remove(f.temp, ec);
     throw;
   }
-  if (!std::filesystem::is_regular_file(temp)) throw Error("the writer of " + relative_name + " wrote no file");
-  rename_into_place(temp, target);
+  if (!std::filesystem::is_regular_file(f.temp)) throw Error("the writer of " + relative_name + " wrote no file");
+  return f;
+}
+
+std::filesystem::path OutputFolder::commit(Finished f) {
+  const auto target = f.target;
+  {
+    std::lock_guard lock(mutex_);
+    if (grouping_) {
+      group_.push_back(std::move(f));
+      return target;
+    }
+  }
+  const std::string sha256 = f.sha256 ? *f.sha256 : sha256_file(f.temp);
+  rename_into_place(f.temp, target);
+  {
+    std::lock_guard lock(mutex_);
+    unsynced_folders_.insert(target.parent_path());
+  }
+  return record(target, f.stage, f.description, sha256);
+}
+
+void OutputFolder::begin_group() {
   std::lock_guard lock(mutex_);
-  unsynced_folders_.insert(target.parent_path());
-  return target;
+  grouping_ = true;
+}
+
+void OutputFolder::end_group() {
+  std::vector<Finished> files;
+  {
+    std::lock_guard lock(mutex_);
+    files.swap(group_);
+    grouping_ = false;
+  }
+  // Concurrent fsyncs are served by shared cache flushes of the disk; a few threads are
+  // enough for that (a stage may write hundreds of small files).
+  std::vector<std::string> errors(files.size());
+  std::atomic<std::size_t> next{0};
+  auto flush_some = [&] {
+    for (std::size_t i = next++; i < files.size(); i = next++) {
+      try {
+        sync_file(files[i].temp);
+      } catch (const std::exception& e) {
+        errors[i] = e.what();
+      }
+    }
+  };
+  {
+    std::vector<std::jthread> helpers;
+    for (std::size_t t = 1; t < std::min<std::size_t>(files.size(), 8); ++t) helpers.emplace_back(flush_some);
+    flush_some();
+  }
+  std::string first_error;
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    const auto temp = files[i].temp;
+    try {
+      if (!errors[i].empty()) throw Error(errors[i]);
+      commit(std::move(files[i]));  // its temporary file stays registered until renamed
+    } catch (const std::exception& e) {
+      std::error_code ec;
+      std::filesystem::remove(temp, ec);
+      if (first_error.empty()) first_error = e.what();
+    }
+  }
+  if (!first_error.empty()) throw Error(first_error);
 }
 
 void OutputFolder::sync_folders() {
@@ -196,7 +269,12 @@ void OutputFolder::sync_folders() {
 }
 
 OutputFolder::~OutputFolder() {
-  // Best effort for a folder whose owner never called sync_folders (a run that threw).
+  // Best effort for a folder whose owner never called end_group or sync_folders (a run
+  // that threw): the finished files of an open group are committed as outside a group.
+  try {
+    end_group();
+  } catch (...) {
+  }
   try {
     sync_folders();
   } catch (...) {

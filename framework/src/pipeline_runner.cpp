@@ -229,6 +229,9 @@ RunResult run_pipeline(const ValidatedPipeline& pipeline, OutputFolder& out, con
     Outputs outputs;
     // The plugin boundary: everything a plugin throws is turned into a message and a type
     // name here, while its library is loaded.
+    // The stage's files are flushed together when it ends (OutputFolder::begin_group), and
+    // reach their names before the next stage, which may read them, starts.
+    out.begin_group();
     try {
       outputs = vs.stage->run(inputs, ctx);
       failure = check_outputs(info, outputs);
@@ -238,6 +241,11 @@ RunResult run_pipeline(const ValidatedPipeline& pipeline, OutputFolder& out, con
     } catch (...) {
       failure = "a non-standard exception was thrown";
       failure_type = type_name(abi::__cxa_current_exception_type());
+    }
+    try {
+      out.end_group();  // also after a failure: what it finished writing stays, as it always did
+    } catch (const std::exception& e) {
+      if (failure.empty()) failure = e.what(), failure_type = type_name(&typeid(e));
     }
     progress.finish();
     rec.duration_s = std::chrono::duration<double>(clock::now() - start).count();

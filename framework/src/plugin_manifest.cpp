@@ -7,9 +7,10 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "kinelab/host/config_error.hpp"
+#include <kinelab/error.hpp>
+
+#include "kinelab/host/json_value.hpp"
 #include "kinelab/host/sha256.hpp"
-#include "kinelab/host/yaml_value.hpp"
 
 namespace kinelab::host {
 namespace {
@@ -71,23 +72,6 @@ Multiplicity multiplicity_named(const std::string& name) {
   bad("unknown port count '" + name + "'");
 }
 
-// The parsed value without the manifest's line and column (a declaration's own values have none).
-Value unmarked(const Value& v) {
-  if (v.is_list()) {
-    Value::List out;
-    for (const auto& e : v.as_list()) out.push_back(unmarked(e));
-    return Value(std::move(out));
-  }
-  if (v.is_map()) {
-    Value::Map out;
-    for (const auto& [k, e] : v.as_map()) out.emplace_back(k, unmarked(e));
-    return Value(std::move(out));
-  }
-  Value out = v;
-  out.line = out.column = out.key_line = out.key_column = 0;
-  return out;
-}
-
 double bound(const Value& obj, const std::string& key, double unbounded) {
   const Value& v = field(obj, key);
   if (v.is_null()) return unbounded;
@@ -125,7 +109,7 @@ PluginInfo declaration_of(const Value& d) {
     spec.doc = text(p, "doc");
     spec.unit_ = text(p, "unit");
     spec.required_ = flag(p, "required");
-    if (flag(p, "has_default")) spec.default_ = unmarked(field(p, "default"));
+    if (flag(p, "has_default")) spec.default_ = field(p, "default");  // JSON values carry no line or column
     spec.min_ = bound(p, "min", -std::numeric_limits<double>::infinity());
     spec.max_ = bound(p, "max", std::numeric_limits<double>::infinity());
     for (const auto& c : list(p, "choices")) {
@@ -221,10 +205,15 @@ PluginManifest read_manifest(const std::filesystem::path& manifest_file) {
   std::ostringstream buf;
   buf << in.rdbuf();
   Value root;
+  // The strict JSON reader, not the YAML one: every scan reads every manifest, and YAML
+  // parsing cost most of a short run's start-up (docs/benchmarks.md#fixed-cost).
+  const std::string origin = manifest_file.filename().string();
   try {
-    root = parse_yaml(buf.str(), manifest_file);  // JSON is read as the YAML it also is
-  } catch (const ConfigError& e) {
-    bad(e.diagnostics().empty() ? "not JSON" : "not JSON: " + e.diagnostics().front().message);
+    root = parse_json(buf.str(), origin);
+  } catch (const Error& e) {
+    std::string why = e.what();
+    if (why.rfind(origin + ": ", 0) == 0) why.erase(0, origin.size() + 2);  // "byte N: what"
+    bad("not JSON: " + why);
   }
   if (!root.is_map()) bad("not a JSON object");
   if (integer(root, "kinelab_manifest") != kManifestFormat)

@@ -226,6 +226,7 @@ void PluginRegistry::add_library(const std::filesystem::path& file_in, SearchOri
   entry.origin = origin;
   entry.abi = *m.abi;
   entry.declared = std::move(*m.declaration);
+  entry.sha256 = m.sha256;  // check_manifest found the library's bytes to have this hash
   add_plugin(std::move(entry));
 }
 

@@ -33,7 +33,8 @@ RunFingerprint run_fingerprint(const ValidatedPipeline& pipeline, FileHashCache&
   t += "config " + sha256_hex(pipeline.config.text) + "\n";
   for (const auto& [name, value] : pipeline.config.variables) t += "variable " + name + "=" + value + "\n";
   for (const auto& vs : pipeline.stages) {
-    const std::string lib = hashes.sha256(vs.plugin->file);
+    // The scan hashed the library to check its manifest: the same bytes, not read twice.
+    const std::string lib = vs.plugin->sha256.empty() ? hashes.sha256(vs.plugin->file) : vs.plugin->sha256;
     fp.library_sha256[vs.config->id] = lib;
     t += "stage " + vs.config->id + " " + vs.plugin->info().name + " " + vs.plugin->info().version + " " + lib + "\n";
     for (const auto& [name, v] : vs.params.all()) t += "  " + name + "=" + v.to_text() + "\n";

@@ -1,7 +1,11 @@
 // HashingFileBuf: the bytes it writes are the bytes given, in order, whatever the sizes of
 // the writes (buffered, larger than the buffer, single characters); its SHA-256 equals
 // sha256sum's of the file; a seek withdraws the hash (and OutputFolder then hashes the file
-// itself); a failing write is reported.
+// itself); a failing write is reported; the writeback of whole 8 MiB chunks starts while
+// the file is written (WritebackStarter).
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include <ostream>
@@ -90,3 +94,59 @@ TEST(HostHashingFileBuf, AFileThatCannotBeCreatedIsNotOpen) {
 }
 
 }  // namespace
+
+// The kernel's writeback is started every whole 8 MiB chunk while the file is written
+// (sync_file_range accepted each request), so close()'s fsync has only the tail left; the
+// bytes and the hash are those of an unchunked write.
+TEST(HostHashingFileBuf, StartsTheWritebackOfEachWholeChunkWhileWriting) {
+  TempDir dir;
+  constexpr std::int64_t chunk = kinelab::host::WritebackStarter::kDefaultChunkBytes;
+  std::string block(std::size_t{1} << 20, '\0');
+  std::mt19937 rng(5);
+  for (auto& c : block) c = static_cast<char>(rng());
+  HashingFileBuf file(dir / "big.bin");
+  ASSERT_TRUE(file.is_open());
+  std::ostream out(&file);
+  std::string expected;
+  for (int i = 0; i < 20; ++i) {  // 20 MiB in 1 MiB writes, then a few bytes
+    out.write(block.data(), static_cast<std::streamsize>(block.size()));
+    expected += block;
+  }
+  out << "tail";
+  expected += "tail";
+  out.flush();
+  EXPECT_EQ(file.writeback_started_bytes(), 2 * chunk);  // 16 MiB of 20: whole chunks only
+  ASSERT_TRUE(file.close());
+  EXPECT_EQ(*file.sha256(), th::sha256sum(dir / "big.bin"));
+  EXPECT_TRUE(kinelab::test::read_file(dir / "big.bin") == expected);
+}
+
+// The starter itself: whole chunks only, each started once; a descriptor that cannot take
+// sync_file_range (a pipe) stops it without an error, and a stopped one starts nothing.
+TEST(HostWritebackStarter, StartsWholeChunksOnceAndStopsWhereItCannot) {
+  TempDir dir;
+  const int fd = ::open((dir / "f.bin").c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  ASSERT_GE(fd, 0);
+  const std::string bytes(12288, 'x');
+  ASSERT_EQ(::write(fd, bytes.data(), bytes.size()), static_cast<ssize_t>(bytes.size()));
+  kinelab::host::WritebackStarter w(fd, 4096);
+  w.written_up_to(4095);
+  EXPECT_EQ(w.started_bytes(), 0);
+  w.written_up_to(10000);
+  EXPECT_EQ(w.started_bytes(), 8192);
+  w.written_up_to(12000);
+  EXPECT_EQ(w.started_bytes(), 8192);
+  w.written_up_to(12288);
+  EXPECT_EQ(w.started_bytes(), 12288);
+  w.stop();
+  w.written_up_to(1 << 20);
+  EXPECT_EQ(w.started_bytes(), 12288);
+  ::close(fd);
+  int pipe_fds[2];
+  ASSERT_EQ(::pipe(pipe_fds), 0);
+  kinelab::host::WritebackStarter p(pipe_fds[1], 4096);
+  p.written_up_to(8192);  // ESPIPE: given up
+  EXPECT_EQ(p.started_bytes(), 0);
+  ::close(pipe_fds[0]);
+  ::close(pipe_fds[1]);
+}

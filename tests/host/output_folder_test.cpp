@@ -203,3 +203,77 @@ TEST(HostOutputFolder, TemporaryFileIsNeverOpenedThroughASymbolicLink) {
 }
 
 }  // namespace
+
+// A group (one stage's files): nothing reaches its final name before end_group, which
+// flushes every file and then renames them in the order written, recording each as write()
+// does outside a group (bytes, hash of what is on disk, stage, description).
+TEST(HostOutputFolderGroup, FilesReachTheirNamesWhenTheGroupEndsInOrderWithTheirRecords) {
+  TempDir dir;
+  OutputFolder out(dir.path(), {});
+  out.begin_group();
+  const auto a = out.write("a.csv", "export", "first", [](std::ostream& s) { s << "1,2\n"; });
+  const auto b = out.write_file("sub/b.svg", "render", "second", [](const std::filesystem::path& t) {
+    std::ofstream(t) << "<svg/>";
+  });
+  out.write("a.csv", "export", "again", [](std::ostream& s) { s << "3,4,5\n"; });  // the later one wins
+  EXPECT_FALSE(std::filesystem::exists(a));
+  EXPECT_FALSE(std::filesystem::exists(b));
+  EXPECT_TRUE(has_temporaries(dir.path()));
+  EXPECT_TRUE(out.artifacts().empty());
+  out.end_group();
+  EXPECT_EQ(kinelab::test::read_file(a), "3,4,5\n");
+  EXPECT_EQ(kinelab::test::read_file(b), "<svg/>");
+  EXPECT_FALSE(has_temporaries(dir.path()));
+  const auto arts = out.artifacts();
+  ASSERT_EQ(arts.size(), 2u);
+  EXPECT_EQ(arts[0].path, std::filesystem::path("a.csv"));
+  EXPECT_EQ(arts[0].description, "again");
+  EXPECT_EQ(arts[0].bytes, 6u);
+  EXPECT_EQ(arts[0].sha256, th::sha256sum(a));
+  EXPECT_EQ(arts[1].path, std::filesystem::path("sub/b.svg"));
+  EXPECT_EQ(arts[1].stage, "render");
+  EXPECT_EQ(arts[1].sha256, th::sha256sum(b));  // write_file's bytes are hashed from the file
+  EXPECT_NO_THROW(out.sync_folders());
+  // After the group, writes are committed at once again.
+  const auto c = out.write("c.txt", "s", "d", [](std::ostream& s) { s << "c"; });
+  EXPECT_EQ(kinelab::test::read_file(c), "c");
+}
+
+// end_group flushes each file before its rename: a file that cannot be flushed (its
+// temporary removed behind the writer's back) is never renamed and is named in the error;
+// the group's other files are still committed.
+TEST(HostOutputFolderGroup, AFileThatCannotBeFlushedIsNotRenamedAndTheOthersAre) {
+  TempDir dir;
+  OutputFolder out(dir.path(), {});
+  out.begin_group();
+  out.write("kept.txt", "s", "d", [](std::ostream& s) { s << "kept"; });
+  std::filesystem::path temp;
+  out.write_file("lost.txt", "s", "d", [&](const std::filesystem::path& t) {
+    temp = t;
+    std::ofstream(t) << "lost";
+  });
+  std::filesystem::remove(temp);
+  try {
+    out.end_group();
+    FAIL() << "expected an error for the removed temporary file";
+  } catch (const kinelab::Error& e) {
+    EXPECT_NE(std::string(e.what()).find(temp.filename().string()), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "lost.txt"));
+  EXPECT_EQ(kinelab::test::read_file(dir / "kept.txt"), "kept");
+  ASSERT_EQ(out.artifacts().size(), 1u);
+  EXPECT_EQ(out.artifacts()[0].path, std::filesystem::path("kept.txt"));
+}
+
+// A group left open (a run that threw) is committed by the destructor, as write() would
+// have committed each file: finished files are not lost.
+TEST(HostOutputFolderGroup, AnOpenGroupIsCommittedWhenTheFolderCloses) {
+  TempDir dir;
+  {
+    OutputFolder out(dir.path(), {});
+    out.begin_group();
+    out.write("late.txt", "s", "d", [](std::ostream& s) { s << "late"; });
+  }
+  EXPECT_EQ(kinelab::test::read_file(dir / "late.txt"), "late");
+  EXPECT_FALSE(has_temporaries(dir.path()));
+}

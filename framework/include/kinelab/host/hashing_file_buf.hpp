@@ -11,11 +11,13 @@
 #include <vector>
 
 #include "kinelab/host/sha256.hpp"
+#include "kinelab/host/writeback_starter.hpp"
 
 namespace kinelab::host {
 
 /// Writes to a file it creates (or truncates) with POSIX write(2), through a 256 KiB buffer;
-/// a write larger than the buffer goes to the file directly. Seeking is supported, but the
+/// a write larger than the buffer goes to the file directly. The writeback of what is
+/// written starts every 8 MiB (WritebackStarter), so close()'s fsync waits for less. Seeking is supported, but the
 /// running hash then no longer describes the file: sha256() gives nothing and the caller
 /// hashes the file itself.
 class HashingFileBuf final : public std::streambuf {
@@ -29,12 +31,15 @@ class HashingFileBuf final : public std::streambuf {
 
   /// True when the file was created.
   bool is_open() const { return fd_ >= 0; }
-  /// Writes what is buffered, flushes the file to disk (fsync) and closes it; false when a
+  /// Writes what is buffered, flushes the file to disk (fsync; not with `flush_to_disk`
+  /// false: the caller fsyncs it later, OutputFolder's groups) and closes it; false when a
   /// write, the fsync or the close failed.
-  bool close();
+  bool close(bool flush_to_disk = true);
   /// Lower-case hex SHA-256 of everything written, once closed without error and without
   /// a seek; otherwise nothing.
   std::optional<std::string> sha256() const { return digest_; }
+  /// Bytes from the file's start whose writeback to disk was started before close().
+  std::int64_t writeback_started_bytes() const { return writeback_.started_bytes(); }
 
  protected:
   int_type overflow(int_type c) override;
@@ -54,6 +59,7 @@ class HashingFileBuf final : public std::streambuf {
   bool seeked_ = false;
   std::vector<char> buffer_;
   Sha256 hash_;
+  WritebackStarter writeback_;
   std::optional<std::string> digest_;
 };
 

@@ -9,10 +9,14 @@
 #include <filesystem>
 #include <functional>
 #include <iosfwd>
+#include <memory>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
+
+#include "kinelab/host/pending_temp_files.hpp"
 
 namespace kinelab::host {
 
@@ -51,6 +55,16 @@ class OutputFolder {
   std::filesystem::path write_file(const std::string& relative_name, const std::string& stage,
                                    const std::string& description,
                                    const std::function<void(const std::filesystem::path&)>& write);
+  /// Opens a group (a stage's files, the run's last files): until end_group(), write() and
+  /// write_file() leave each finished file under its temporary name, not yet flushed, and
+  /// return the path it will have. One fsync per file costs a disk cache flush each
+  /// (milliseconds even for a small file); the group's are issued at once and share them.
+  void begin_group();
+  /// Flushes every file of the group to disk (their fsyncs in parallel), then renames each
+  /// into place in the order written and records it, as write() does outside a group.
+  /// Throws kinelab::Error with the first failure after committing every file it could (a
+  /// file that could not be flushed is removed, never renamed).
+  void end_group();
   /// Flushes (fsync) every folder a file was renamed into since the last call, each once, so
   /// the names of every file written so far are on disk. Each file's bytes were flushed
   /// before its rename. Call it before a record lists the files as written (run.json);
@@ -62,10 +76,22 @@ class OutputFolder {
  private:
   std::filesystem::path target_for(const std::string& relative_name) const;
   void sweep_stale_temp_files();
-  /// Lets `writer` fill a temporary file beside the target, then renames it into place
-  /// (removing it when `writer` throws); returns the target.
-  std::filesystem::path write_temp_then_commit(const std::string& relative_name,
-                                               const std::function<void(const std::filesystem::path&)>& writer);
+  /// A finished temporary file and where it goes.
+  struct Finished {
+    std::filesystem::path temp;
+    std::filesystem::path target;
+    std::string stage;
+    std::string description;
+    std::optional<std::string> sha256;  ///< none: hash the file when it is committed
+    std::unique_ptr<PendingTempFile> guard;
+  };
+  /// Lets `writer` fill a temporary file beside the target (removing it when `writer`
+  /// throws; `flush` tells it whether to fsync the file itself: not inside a group).
+  Finished write_temp(const std::string& relative_name,
+                      const std::function<void(const std::filesystem::path&, bool flush)>& writer);
+  /// Renames a flushed file into place and records it; inside a group, keeps it for end_group().
+  std::filesystem::path commit(Finished f);
+  bool grouping() const;
   /// Records the artifact `target` (its bytes and `sha256`); returns `target`.
   std::filesystem::path record(const std::filesystem::path& target, const std::string& stage,
                                const std::string& description, std::string sha256);
@@ -75,6 +101,8 @@ class OutputFolder {
   mutable std::mutex mutex_;
   std::vector<ArtifactRecord> artifacts_;
   std::set<std::filesystem::path> unsynced_folders_;  ///< renamed into, not yet fsynced
+  bool grouping_ = false;
+  std::vector<Finished> group_;  ///< written in the open group, not yet flushed nor renamed
 };
 
 /// Writes `text` to `file` atomically and durably (temporary file beside it, fsync, rename,

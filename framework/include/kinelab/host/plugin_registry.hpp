@@ -40,6 +40,9 @@ struct LoadedPlugin {
   SearchOrigin origin = SearchOrigin::invalid;
   AbiRecord abi{};                           ///< the record it exported (from the manifest until loaded)
   PluginInfo declared;                       ///< the manifest's declaration, used until loaded
+  /// The library's SHA-256 when the scan computed it (to check its manifest), else empty;
+  /// run fingerprints use it instead of hashing the library a second time.
+  std::string sha256;
   /// One line when the manifest could not stand in for the library (missing, unreadable,
   /// stale, or its declaration differs from the library's); empty otherwise.
   std::string manifest_note;
