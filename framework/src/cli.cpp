@@ -21,6 +21,7 @@
 
 #include "kinelab/host/batch_command.hpp"
 #include "kinelab/host/config_error.hpp"
+#include "kinelab/host/durable_file.hpp"
 #include "kinelab/host/external_command.hpp"
 #include "kinelab/host/output_folder.hpp"
 #include "kinelab/host/pipeline_config.hpp"
@@ -354,8 +355,16 @@ int cmd_run(const Args& a) {
   // Before the first file of this run: the folder's run.json (a previous run's "ok") is
   // replaced by a record that says this run is in progress, so a run killed half-way never
   // leaves new files beside a record that says "ok".
+  // The record replaces the old one at once (a rename), and is flushed to disk (the file,
+  // then the folder: two disk flushes) on a thread while the first stages run; no file of
+  // this run gets its name before that has ended (OutputFolder::flush_before_renames).
   try {
-    write_file_atomically(out->dir() / "run.json", running_record_json(*pipeline, started, ::getpid()));
+    const auto record = out->dir() / "run.json";
+    replace_file(record, running_record_json(*pipeline, started, ::getpid()));
+    out->flush_before_renames(std::async(std::launch::async, [record] {
+                                sync_file(record);
+                                sync_folder(record.parent_path());
+                              }).share());
   } catch (const std::exception& e) {
     std::cerr << "kinelab: error: cannot mark " << out->dir().string() << " as in progress: " << e.what() << "\n";
     return kExitUsage;

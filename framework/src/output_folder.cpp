@@ -57,9 +57,11 @@ void rename_into_place(const std::filesystem::path& temp, const std::filesystem:
 
 }  // namespace
 
-void write_file_atomically(const std::filesystem::path& file, const std::string& text) {
-  const auto temp = temp_beside(file);
-  const PendingTempFile pending(temp);
+namespace {
+
+// Writes `text` to `temp` and, with `flush`, fsyncs it; removes it on any failure.
+void write_temp_text(const std::filesystem::path& temp, const std::filesystem::path& file, const std::string& text,
+                     bool flush) {
   {
     std::ofstream out(temp, std::ios::binary | std::ios::trunc);
     out << text;
@@ -70,6 +72,7 @@ void write_file_atomically(const std::filesystem::path& file, const std::string&
       throw Error("cannot write " + file.string());
     }
   }
+  if (!flush) return;
   try {
     sync_file(temp);
   } catch (...) {
@@ -77,6 +80,21 @@ void write_file_atomically(const std::filesystem::path& file, const std::string&
     std::filesystem::remove(temp, ec);
     throw;
   }
+}
+
+}  // namespace
+
+void replace_file(const std::filesystem::path& file, const std::string& text) {
+  const auto temp = temp_beside(file);
+  const PendingTempFile pending(temp);
+  write_temp_text(temp, file, text, false);
+  rename_into_place(temp, file);
+}
+
+void write_file_atomically(const std::filesystem::path& file, const std::string& text) {
+  const auto temp = temp_beside(file);
+  const PendingTempFile pending(temp);
+  write_temp_text(temp, file, text, true);
   rename_into_place(temp, file);
   sync_folder(file.parent_path());
 }
@@ -188,6 +206,20 @@ OutputFolder::Finished OutputFolder::write_temp(
   return f;
 }
 
+void OutputFolder::flush_before_renames(std::shared_future<void> flushed) {
+  std::lock_guard lock(mutex_);
+  before_renames_ = std::move(flushed);
+}
+
+void OutputFolder::wait_before_renaming() const {
+  std::shared_future<void> gate;
+  {
+    std::lock_guard lock(mutex_);
+    gate = before_renames_;
+  }
+  if (gate.valid()) gate.get();  // rethrows its failure, every time
+}
+
 std::filesystem::path OutputFolder::commit(Finished f) {
   const auto target = f.target;
   {
@@ -198,6 +230,13 @@ std::filesystem::path OutputFolder::commit(Finished f) {
     }
   }
   const std::string sha256 = f.sha256 ? *f.sha256 : sha256_file(f.temp);
+  try {
+    wait_before_renaming();
+  } catch (...) {
+    std::error_code ec;
+    std::filesystem::remove(f.temp, ec);
+    throw;
+  }
   rename_into_place(f.temp, target);
   {
     std::lock_guard lock(mutex_);
@@ -252,6 +291,7 @@ void OutputFolder::end_group() {
 }
 
 void OutputFolder::sync_folders() {
+  wait_before_renaming();
   std::set<std::filesystem::path> folders;
   {
     std::lock_guard lock(mutex_);

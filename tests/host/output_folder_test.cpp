@@ -1,8 +1,13 @@
 // OutputFolder: names stay inside the folder, inputs are never overwritten, files appear
-// atomically (no temporary left behind, even when a writer throws), records hold bytes and hash.
+// atomically (no temporary left behind, even when a writer throws), records hold bytes and hash;
+// a group's files are flushed together and named when it ends; no file is named before the
+// "running" record is flushed.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <fstream>
+#include <future>
+#include <thread>
 
 #include <kinelab/error.hpp>
 
@@ -276,4 +281,36 @@ TEST(HostOutputFolderGroup, AnOpenGroupIsCommittedWhenTheFolderCloses) {
   }
   EXPECT_EQ(kinelab::test::read_file(dir / "late.txt"), "late");
   EXPECT_FALSE(has_temporaries(dir.path()));
+}
+
+// Renames wait for the flush of run.json's "running" record (flush_before_renames): while
+// it has not ended no file gets its name, and when it failed no file ever does (its error
+// is thrown by every write and by sync_folders); the temporary file is removed.
+TEST(HostOutputFolderGate, NoFileIsRenamedBeforeTheRecordIsFlushedNorAfterItsFlushFailed) {
+  TempDir dir;
+  OutputFolder out(dir.path(), {});
+  std::promise<void> flushed;
+  out.flush_before_renames(flushed.get_future().share());
+  std::atomic<bool> returned{false};
+  std::thread writer([&] {
+    out.write("a.txt", "s", "d", [](std::ostream& s) { s << "a"; });
+    returned = true;
+  });
+  // The writer cannot return before the promise is kept (it waits in the rename).
+  EXPECT_FALSE(returned.load());
+  EXPECT_FALSE(std::filesystem::exists(dir / "a.txt"));
+  flushed.set_value();
+  writer.join();
+  EXPECT_TRUE(returned.load());
+  EXPECT_EQ(kinelab::test::read_file(dir / "a.txt"), "a");
+
+  std::promise<void> failed;
+  failed.set_exception(std::make_exception_ptr(kinelab::Error("cannot flush run.json to disk: EIO")));
+  out.flush_before_renames(failed.get_future().share());
+  for (int attempt = 0; attempt < 2; ++attempt)
+    EXPECT_THROW(out.write("b.txt", "s", "d", [](std::ostream& s) { s << "b"; }), kinelab::Error);
+  EXPECT_THROW(out.sync_folders(), kinelab::Error);
+  EXPECT_FALSE(std::filesystem::exists(dir / "b.txt"));
+  EXPECT_FALSE(has_temporaries(dir.path()));
+  ASSERT_EQ(out.artifacts().size(), 1u);
 }

@@ -160,6 +160,13 @@ TEST(HostManifest, AnUnreadableManifestLoadsTheLibraryAndSaysWhy) {
   write_file(manifest_of(lib), "{\"kinelab_manifest\": 1, \"library\": [\n");
   r = plugins_in(dir.path());
   EXPECT_NE(line_after_library(r.out, lib).find("is unreadable: not JSON"), std::string::npos) << r.out;
+  // Manifests are read as JSON, strictly (not as the YAML that JSON also is): YAML that is
+  // not JSON is unreadable too, at the byte where JSON stops.
+  write_file(manifest_of(lib), "kinelab_manifest: 1\n");
+  r = plugins_in(dir.path());
+  EXPECT_NE(line_after_library(r.out, lib).find("is unreadable: not JSON: byte 1: unexpected character 'k'"),
+            std::string::npos)
+      << r.out;
   EXPECT_TRUE(th::has_line(r.out, "fixture.metric 1.0.0  [metric]  One coordinate of one landmark as a series (host test fixture)"));
 }
 

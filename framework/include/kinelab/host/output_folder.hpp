@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <future>
 #include <iosfwd>
 #include <memory>
 #include <mutex>
@@ -65,6 +66,11 @@ class OutputFolder {
   /// Throws kinelab::Error with the first failure after committing every file it could (a
   /// file that could not be flushed is removed, never renamed).
   void end_group();
+  /// `flushed` ends when a file the run wrote into the folder first (run.json's "running"
+  /// record, written by replace_file) is on disk; no file is renamed into the folder, and
+  /// sync_folders does not return, before it has ended (its error is thrown instead), so
+  /// the record's flushes overlap the first stages' work.
+  void flush_before_renames(std::shared_future<void> flushed);
   /// Flushes (fsync) every folder a file was renamed into since the last call, each once, so
   /// the names of every file written so far are on disk. Each file's bytes were flushed
   /// before its rename. Call it before a record lists the files as written (run.json);
@@ -92,6 +98,7 @@ class OutputFolder {
   /// Renames a flushed file into place and records it; inside a group, keeps it for end_group().
   std::filesystem::path commit(Finished f);
   bool grouping() const;
+  void wait_before_renaming() const;
   /// Records the artifact `target` (its bytes and `sha256`); returns `target`.
   std::filesystem::path record(const std::filesystem::path& target, const std::string& stage,
                                const std::string& description, std::string sha256);
@@ -101,6 +108,7 @@ class OutputFolder {
   mutable std::mutex mutex_;
   std::vector<ArtifactRecord> artifacts_;
   std::set<std::filesystem::path> unsynced_folders_;  ///< renamed into, not yet fsynced
+  std::shared_future<void> before_renames_;
   bool grouping_ = false;
   std::vector<Finished> group_;  ///< written in the open group, not yet flushed nor renamed
 };
@@ -108,5 +116,8 @@ class OutputFolder {
 /// Writes `text` to `file` atomically and durably (temporary file beside it, fsync, rename,
 /// fsync of the folder).
 void write_file_atomically(const std::filesystem::path& file, const std::string& text);
+/// Replaces `file` by `text` atomically (temporary file beside it, rename) but not durably:
+/// the caller flushes the file and its folder (sync_file, sync_folder) before it relies on it.
+void replace_file(const std::filesystem::path& file, const std::string& text);
 
 }  // namespace kinelab::host
