@@ -331,14 +331,6 @@ int cmd_run(const Args& a) {
   follow_batch_parent();  // a trial of `kinelab batch` ends with its batch
   auto pipeline = load_and_validate(a, registry);
   if (!pipeline) return kExitUsage;
-  // The fingerprint hashes every input file (tens of MB in a large capture): on a thread of
-  // its own while run.json is marked in progress (disk flushes) and the stages run, so it
-  // costs no wall time where a core is free. It reads the validated pipeline, which the
-  // run only reads too, and inputs are never written.
-  auto fingerprint_job = std::async(std::launch::async, [&pipeline] {
-    FileHashCache hashes;
-    return run_fingerprint(*pipeline, hashes);
-  });
   const std::filesystem::path out_dir = a.out ? std::filesystem::path(*a.out) : std::filesystem::path("out") / pipeline->config.name;
   std::unique_ptr<OutputFolder> out;
   try {
@@ -382,8 +374,12 @@ int cmd_run(const Args& a) {
   RunSummary summary(pipeline->config.summary);
   if (!pipeline->config.summary.empty())
     options.on_stage_outputs = [&](const std::string& id, const Outputs& o) { summary.on_stage(id, o); };
+  // Hashing the inputs (tens of MB in a large capture) while the "running" record's flushes
+  // are under way. Not on a thread beside the stages: they keep both cores busy, and a
+  // measured thread of its own saved no wall time (docs/benchmarks.md#fixed-cost).
+  FileHashCache hashes;
+  const RunFingerprint fingerprint = run_fingerprint(*pipeline, hashes);
   RunResult result = run_pipeline(*pipeline, *out, options, log);
-  const RunFingerprint fingerprint = fingerprint_job.get();
   // The terminal gets the error once, below; run.log gets it here.
   if (!result.ok) loggers.file_log->error("{}", result.error);
   try {
