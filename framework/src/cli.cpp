@@ -396,8 +396,10 @@ int cmd_run(const Args& a) {
     const std::string text = log_text.str();
     out->write("run.log", "", "the run's log", [&](std::ostream& s) { s << text; });
     out->end_group();
-    out->sync_folders();  // every file run.json lists is on disk before run.json is
-    write_file_atomically(out->dir() / "run.json", run_record_json(*pipeline, result, *out, started, &fingerprint));
+    // Every file run.json lists is named on disk (sync_folders) before run.json is renamed
+    // into place; that flush and run.json's own are made at once.
+    write_file_atomically(out->dir() / "run.json", run_record_json(*pipeline, result, *out, started, &fingerprint),
+                          [&] { out->sync_folders(); });
   } catch (const std::exception& e) {
     std::cerr << "kinelab: error: cannot write run.json: " << e.what() << "\n";
     return kExitStageFailed;

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cerrno>
 #include <fstream>
+#include <future>
 #include <optional>
 #include <ostream>
 #include <regex>
@@ -91,10 +92,33 @@ void replace_file(const std::filesystem::path& file, const std::string& text) {
   rename_into_place(temp, file);
 }
 
-void write_file_atomically(const std::filesystem::path& file, const std::string& text) {
+void write_file_atomically(const std::filesystem::path& file, const std::string& text,
+                           const std::function<void()>& before_rename) {
   const auto temp = temp_beside(file);
   const PendingTempFile pending(temp);
-  write_temp_text(temp, file, text, true);
+  if (!before_rename) {
+    write_temp_text(temp, file, text, true);
+  } else {
+    // Two flushes that do not depend on each other, at once (a disk cache flush each).
+    write_temp_text(temp, file, text, false);
+    auto other = std::async(std::launch::async, before_rename);
+    std::exception_ptr failure;
+    try {
+      sync_file(temp);
+    } catch (...) {
+      failure = std::current_exception();
+    }
+    try {
+      other.get();
+    } catch (...) {
+      if (!failure) failure = std::current_exception();
+    }
+    if (failure) {
+      std::error_code ec;
+      std::filesystem::remove(temp, ec);
+      std::rethrow_exception(failure);
+    }
+  }
   rename_into_place(temp, file);
   sync_folder(file.parent_path());
 }

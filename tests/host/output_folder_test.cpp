@@ -160,6 +160,25 @@ TEST(HostOutputFolder, WriteFileAtomically) {
   EXPECT_EQ(th::files_under(dir.path()), std::vector<std::string>{"run.json"});
 }
 
+// The flush made beside run.json's own (the folder's, in a run) runs before the rename, and
+// when it fails the old file stays and no temporary file is left.
+TEST(HostOutputFolder, WriteFileAtomicallyRenamesOnlyAfterTheFlushBesideIt) {
+  TempDir dir;
+  kinelab::test::write_file(dir / "run.json", "old\n");
+  bool ran = false;
+  kinelab::host::write_file_atomically(dir / "run.json", "new\n", [&] {
+    EXPECT_EQ(kinelab::test::read_file(dir / "run.json"), "old\n");  // not renamed yet
+    ran = true;
+  });
+  EXPECT_TRUE(ran);
+  EXPECT_EQ(kinelab::test::read_file(dir / "run.json"), "new\n");
+  EXPECT_THROW(kinelab::host::write_file_atomically(dir / "run.json", "newer\n",
+                                                    [] { throw kinelab::Error("cannot flush the folder"); }),
+               kinelab::Error);
+  EXPECT_EQ(kinelab::test::read_file(dir / "run.json"), "new\n");
+  EXPECT_EQ(th::files_under(dir.path()), std::vector<std::string>{"run.json"});
+}
+
 TEST(HostOutputFolder, SymbolicLinkPlantedInTheFolderCannotCarryAWriteOut) {
   TempDir dir;
   std::filesystem::create_directories(dir / "elsewhere");

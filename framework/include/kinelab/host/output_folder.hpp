@@ -114,8 +114,12 @@ class OutputFolder {
 };
 
 /// Writes `text` to `file` atomically and durably (temporary file beside it, fsync, rename,
-/// fsync of the folder).
-void write_file_atomically(const std::filesystem::path& file, const std::string& text);
+/// fsync of the folder). `before_rename`, when given, runs on a thread while the temporary
+/// file is flushed, and both must succeed before the rename (run.json: the output folder's
+/// sync_folders, so the files it lists are named on disk before it is); otherwise the
+/// temporary file is removed and the first error thrown.
+void write_file_atomically(const std::filesystem::path& file, const std::string& text,
+                           const std::function<void()>& before_rename = {});
 /// Replaces `file` by `text` atomically (temporary file beside it, rename) but not durably:
 /// the caller flushes the file and its folder (sync_file, sync_folder) before it relies on it.
 void replace_file(const std::filesystem::path& file, const std::string& text);
