@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <future>
 #include <initializer_list>
 #include <iostream>
 #include <optional>
@@ -20,6 +21,7 @@
 
 #include "kinelab/host/batch_command.hpp"
 #include "kinelab/host/config_error.hpp"
+#include "kinelab/host/durable_file.hpp"
 #include "kinelab/host/external_command.hpp"
 #include "kinelab/host/output_folder.hpp"
 #include "kinelab/host/pipeline_config.hpp"
@@ -345,8 +347,16 @@ int cmd_run(const Args& a) {
   // Before the first file of this run: the folder's run.json (a previous run's "ok") is
   // replaced by a record that says this run is in progress, so a run killed half-way never
   // leaves new files beside a record that says "ok".
+  // The record replaces the old one at once (a rename), and is flushed to disk (the file,
+  // then the folder: two disk flushes) on a thread while the first stages run; no file of
+  // this run gets its name before that has ended (OutputFolder::flush_before_renames).
   try {
-    write_file_atomically(out->dir() / "run.json", running_record_json(*pipeline, started, ::getpid()));
+    const auto record = out->dir() / "run.json";
+    replace_file(record, running_record_json(*pipeline, started, ::getpid()));
+    out->flush_before_renames(std::async(std::launch::async, [record] {
+                                sync_file(record);
+                                sync_folder(record.parent_path());
+                              }).share());
   } catch (const std::exception& e) {
     std::cerr << "kinelab: error: cannot mark " << out->dir().string() << " as in progress: " << e.what() << "\n";
     return kExitUsage;
@@ -364,6 +374,9 @@ int cmd_run(const Args& a) {
   RunSummary summary(pipeline->config.summary);
   if (!pipeline->config.summary.empty())
     options.on_stage_outputs = [&](const std::string& id, const Outputs& o) { summary.on_stage(id, o); };
+  // Hashing the inputs (tens of MB in a large capture) while the "running" record's flushes
+  // are under way. Not on a thread beside the stages: they keep both cores busy, and a
+  // measured thread of its own saved no wall time (docs/benchmarks.md#fixed-cost).
   FileHashCache hashes;
   const RunFingerprint fingerprint = run_fingerprint(*pipeline, hashes);
   RunResult result = run_pipeline(*pipeline, *out, options, log);
@@ -371,6 +384,7 @@ int cmd_run(const Args& a) {
   if (!result.ok) loggers.file_log->error("{}", result.error);
   try {
     log->flush();
+    out->begin_group();  // summary.json and run.log: flushed to disk together
     if (result.ok && !pipeline->config.summary.empty()) {
       const auto values = summary.compute();
       for (const auto& v : values)
@@ -381,8 +395,11 @@ int cmd_run(const Args& a) {
     log->flush();
     const std::string text = log_text.str();
     out->write("run.log", "", "the run's log", [&](std::ostream& s) { s << text; });
-    out->sync_folders();  // every file run.json lists is on disk before run.json is
-    write_file_atomically(out->dir() / "run.json", run_record_json(*pipeline, result, *out, started, &fingerprint));
+    out->end_group();
+    // Every file run.json lists is named on disk (sync_folders) before run.json is renamed
+    // into place; that flush and run.json's own are made at once.
+    write_file_atomically(out->dir() / "run.json", run_record_json(*pipeline, result, *out, started, &fingerprint),
+                          [&] { out->sync_folders(); });
   } catch (const std::exception& e) {
     std::cerr << "kinelab: error: cannot write run.json: " << e.what() << "\n";
     return kExitStageFailed;
