@@ -9,7 +9,7 @@
 
 #include <kinelab/error.hpp>
 
-#include "kinelab/host/json_value.hpp"
+#include <kinelab/json.hpp>
 #include "kinelab/host/sha256.hpp"
 
 namespace kinelab::host {
@@ -212,7 +212,8 @@ PluginManifest read_manifest(const std::filesystem::path& manifest_file) {
     root = parse_json(buf.str(), origin);
   } catch (const Error& e) {
     std::string why = e.what();
-    if (why.rfind(origin + ": ", 0) == 0) why.erase(0, origin.size() + 2);  // "byte N: what"
+    // "ORIGIN:LINE: not valid JSON at byte N: WHAT" (kinelab/json.hpp): keep "byte N: WHAT"
+    if (const auto at = why.find("not valid JSON at "); at != std::string::npos) why.erase(0, at + 18);
     bad("not JSON: " + why);
   }
   if (!root.is_map()) bad("not a JSON object");
