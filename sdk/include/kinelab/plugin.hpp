@@ -190,13 +190,15 @@ class KINELAB_SDK_EXPORT StageContext {
   /// Threads the stage may use (>= 1).
   virtual unsigned threads() const = 0;
   /// Writes `relative_name` in the output folder atomically (temporary file, then rename)
-  /// and records it as an artifact of this stage; returns the final path. Throws Error when
-  /// the name would leave the output folder or overwrite an input of the run.
+  /// and records it as an artifact of this stage; returns the final path. The file gets that
+  /// name when the stage ends, flushed to disk with the stage's other files, so a stage does
+  /// not read its own artifact back; later stages find it in place. Throws Error when the
+  /// name would leave the output folder or overwrite an input of the run.
   virtual std::filesystem::path write_artifact(const std::string& relative_name,
                                                const std::string& description,
                                                const std::function<void(std::ostream&)>& write) = 0;
   /// Same, for writers that need a file name (e.g. VTK's): `write` receives the temporary
-  /// path to write to; the host renames it when `write` returns.
+  /// path to write to; the host renames it when the stage ends (as above).
   virtual std::filesystem::path write_artifact_file(
       const std::string& relative_name, const std::string& description,
       const std::function<void(const std::filesystem::path& temp_path)>& write) = 0;
