@@ -3,6 +3,7 @@
 // and row are background), the free view unlike the planes and the only pane phi_deg moves,
 // `at` as an event, SVG as vectors, and the refusals. Needs an X server (xvfb-run).
 #include <memory>
+#include <iostream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -161,6 +162,36 @@ TEST_F(RenderFourPane, SvgHoldsLinesAndTextAsVectors) {
   EXPECT_NE(svg.find(">Sagittal plane (X–Y), seen from the right<"), std::string::npos);
   EXPECT_NE(svg.find(">left side<"), std::string::npos);
   EXPECT_EQ(svg.find("<image"), std::string::npos) << "an embedded raster in the SVG";
+}
+
+// PDF (pdf: true) through the same gl2ps export as the SVG: lines as path operators, text as
+// text (gl2ps writes the page uncompressed, so the legend's words are in it). VTK's OpenGL2
+// exporter also puts the window's 3D layer under them as one image; these pictures have no
+// 3D props, so that image must be blank: every byte white.
+TEST_F(RenderFourPane, PdfHoldsLinesAndTextAsVectors) {
+  TestContext ctx(dir_.path());
+  const auto r = run({{"at", 1.0}, {"pdf", true}, {"file", "v.png"}, {"size", size(W, H)}}, ctx);
+  ASSERT_EQ(r.artifacts.size(), 2u);
+  EXPECT_EQ(r.artifacts[1].name, "v.pdf");
+  const std::string pdf = kinelab::test::read_file(dir_ / "v.pdf");
+  EXPECT_EQ(pdf.rfind("%PDF-", 0), 0u);
+  EXPECT_NE(pdf.find("%%EOF"), std::string::npos);
+  std::size_t strokes = 0;
+  for (auto p = pdf.find(" l\n"); p != std::string::npos; p = pdf.find(" l\n", p + 1)) ++strokes;
+  EXPECT_GE(strokes, 4u * 7u);  // line-to operators: at least the walker's 7 links in each pane
+  EXPECT_NE(pdf.find("(left side) Tj"), std::string::npos);
+  std::size_t images = 0;
+  for (auto p = pdf.find("/Subtype /Image"); p != std::string::npos; p = pdf.find("/Subtype /Image", p + 1)) {
+    ++images;
+    const auto start = pdf.find("stream\n", p) + 7;
+    const auto end = pdf.find("endstream", start);
+    ASSERT_NE(end, std::string::npos);
+    const std::string_view pixels(pdf.data() + start, end - start);
+    EXPECT_GE(pixels.size(), static_cast<std::size_t>(W) * H * 3);
+    EXPECT_EQ(pixels.substr(0, static_cast<std::size_t>(W) * H * 3).find_first_not_of('\xff'), std::string_view::npos)
+        << "the PDF's image holds more than the blank 3D layer";
+  }
+  EXPECT_LE(images, 1u);
 }
 
 TEST_F(RenderFourPane, RefusesBadParams) {

@@ -130,6 +130,18 @@ TEST_F(RenderPlot, SvgIsVector) {
   EXPECT_EQ(svg.find("<image"), std::string::npos) << "an embedded raster in the SVG";
 }
 
+TEST_F(RenderPlot, PdfIsVector) {
+  const auto r = run({{"series", list({"knee_angle"})}, {"pdf", true}}, angles());
+  ASSERT_EQ(r.artifacts.size(), 2u);
+  EXPECT_EQ(r.artifacts[1].name, "plot.pdf");
+  const std::string pdf = kinelab::test::read_file(dir_ / "plot.pdf");
+  EXPECT_EQ(pdf.rfind("%PDF-", 0), 0u);
+  std::size_t line_tos = 0;
+  for (auto p = pdf.find(" l\n"); p != std::string::npos; p = pdf.find(" l\n", p + 1)) ++line_tos;
+  EXPECT_GE(line_tos, 50u);  // the curve's samples and the axes as path operators
+  EXPECT_NE(pdf.find("Tj"), std::string::npos);  // axis titles and ticks as text
+}
+
 TEST_F(RenderPlot, AnUnknownSeriesIsRefusedAtValidateAndAtRun) {
   const auto stage = plugin_.create({{"series", list({"knee_angel"})}});
   kinelab::InputDescriptions inputs;

@@ -213,4 +213,20 @@ TEST_F(RenderStick, SvgHoldsLinesAndTextAsVectors) {
   EXPECT_EQ(svg.find("<image"), std::string::npos);
 }
 
+// PDF beside the SVG (both asked): the same vector content, as PDF path and text operators
+// (the four-pane test also checks the PDF's one image is the blank 3D layer).
+TEST_F(RenderStick, PdfBesideTheSvgHoldsTheSameLinesAsOperators) {
+  TestContext ctx(dir_.path());
+  const auto r = run({{"svg", true}, {"pdf", true}, {"size", size(800, 450)}, {"file", "v.png"}}, ctx);
+  ASSERT_EQ(r.artifacts.size(), 3u);
+  EXPECT_EQ(r.artifacts[1].name, "v.svg");
+  EXPECT_EQ(r.artifacts[2].name, "v.pdf");
+  const std::string pdf = kinelab::test::read_file(dir_ / "v.pdf");
+  EXPECT_EQ(pdf.rfind("%PDF-", 0), 0u);
+  std::size_t line_tos = 0;
+  for (auto p = pdf.find(" l\n"); p != std::string::npos; p = pdf.find(" l\n", p + 1)) ++line_tos;
+  EXPECT_GE(line_tos, 24u * 7u);  // every link of the 24 frames is a line-to of its own
+  EXPECT_NE(pdf.find("(left side) Tj"), std::string::npos);
+}
+
 }  // namespace

@@ -52,20 +52,34 @@ void write_window_png(vtkRenderWindow* window, const std::filesystem::path& png_
   write_rgb_png(image, png_path);
 }
 
-// gl2ps writes <prefix>.svg: export beside the target, then move it there.
-void write_window_svg(vtkRenderWindow* window, const std::filesystem::path& svg_path, const std::string& title) {
+std::string vector_sibling(const std::string& png_file, VectorFormat format) {
+  return png_file.substr(0, png_file.size() - 4) + (format == VectorFormat::pdf ? ".pdf" : ".svg");
+}
+
+// gl2ps writes <prefix>.svg or <prefix>.pdf: export beside the target, then move it there.
+void write_window_svg(vtkRenderWindow* window, const std::filesystem::path& svg_path, const std::string& title,
+                      VectorFormat format) {
   const std::filesystem::path prefix = svg_path.string() + ".gl2ps";
+  const char* extension = format == VectorFormat::pdf ? ".pdf" : ".svg";
   vtkNew<vtkGL2PSExporter> svg;
   svg->SetRenderWindow(window);
-  svg->SetFileFormatToSVG();
+  // PDF: VTK's OpenGL2 exporter rasterises the window's 3D layer into a background image,
+  // which gl2ps's SVG drops and its PDF keeps; these pictures have no 3D props, so in the
+  // PDF that image is blank white under the vector lines and text.
+  if (format == VectorFormat::pdf)
+    svg->SetFileFormatToPDF();
+  else
+    svg->SetFileFormatToSVG();
   svg->SetFilePrefix(prefix.c_str());
   svg->CompressOff();
   svg->TextAsPathOff();
   svg->SetTitle(title.c_str());
   svg->Write();
   std::error_code ec;
-  std::filesystem::rename(prefix.string() + ".svg", svg_path, ec);
-  if (ec) throw kinelab::DataError("VTK's gl2ps exporter wrote no SVG for " + svg_path.string() + ": " + ec.message());
+  std::filesystem::rename(prefix.string() + extension, svg_path, ec);
+  if (ec)
+    throw kinelab::DataError(std::string("VTK's gl2ps exporter wrote no ") + (format == VectorFormat::pdf ? "PDF" : "SVG") +
+                             " for " + svg_path.string() + ": " + ec.message());
 }
 
 struct ContextWindow::Parts {
@@ -136,7 +150,7 @@ void write_rgb_png(const RgbImage& image, const std::filesystem::path& png_path,
 }
 
 void render_context_item(vtkContextItem* item, int width_px, int height_px, const std::filesystem::path& png_path,
-                         const std::filesystem::path& svg_path, const std::string& title) {
+                         const std::filesystem::path& svg_path, const std::string& title, VectorFormat format) {
   if (!png_path.empty()) {
     RasterPainter raster(item, width_px, height_px);
     raster.render();
@@ -145,7 +159,7 @@ void render_context_item(vtkContextItem* item, int width_px, int height_px, cons
   if (!svg_path.empty()) {
     ContextWindow window(item, width_px, height_px);
     window.render();
-    write_window_svg(window.window(), svg_path, title);
+    write_window_svg(window.window(), svg_path, title, format);
   }
 }
 

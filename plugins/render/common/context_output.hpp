@@ -42,18 +42,28 @@ class ContextWindow {
 /// run-length strategy). Throws kinelab::DataError when it cannot.
 void write_rgb_png(const RgbImage& image, const std::filesystem::path& png_path, int compression = 6);
 
+/// The vector formats gl2ps writes from a window: SVG, and PDF (the same vector content:
+/// Context2D lines, shapes and text as PDF drawing and text operators).
+enum class VectorFormat { svg, pdf };
+
+/// "x.svg" / "x.pdf" beside a picture "x.png".
+std::string vector_sibling(const std::string& png_file, VectorFormat format);
+
 /// Draws `item` at `width_px` x `height_px` and writes a PNG at `png_path` (painted on the CPU:
-/// raster_painter.hpp) and an SVG titled `title` at `svg_path` (an OpenGL window and gl2ps),
-/// each only when its path is not empty. Throws kinelab::DataError when a file cannot be written.
+/// raster_painter.hpp) and a vector file (`format`) titled `title` at `svg_path` (an OpenGL
+/// window and gl2ps), each only when its path is not empty. Throws kinelab::DataError when a
+/// file cannot be written.
 void render_context_item(vtkContextItem* item, int width_px, int height_px, const std::filesystem::path& png_path,
-                         const std::filesystem::path& svg_path, const std::string& title);
+                         const std::filesystem::path& svg_path, const std::string& title,
+                         VectorFormat format = VectorFormat::svg);
 
 /// Writes what `window` shows (rendered) as a PNG (write_rgb_png). Throws kinelab::DataError
 /// when it cannot.
 void write_window_png(vtkRenderWindow* window, const std::filesystem::path& png_path);
 
-/// Writes what `window` shows as an SVG titled `title` with gl2ps (Context2D and chart items
-/// as vectors). Throws kinelab::DataError when gl2ps writes nothing.
-void write_window_svg(vtkRenderWindow* window, const std::filesystem::path& svg_path, const std::string& title);
+/// Writes what `window` shows as an SVG (or a PDF) titled `title` with gl2ps (Context2D and
+/// chart items as vectors). Throws kinelab::DataError when gl2ps writes nothing.
+void write_window_svg(vtkRenderWindow* window, const std::filesystem::path& svg_path, const std::string& title,
+                      VectorFormat format = VectorFormat::svg);
 
 }  // namespace kinelab_draw

@@ -5,6 +5,8 @@
 
 #include <kinelab/error.hpp>
 
+#include "context_output.hpp"
+
 namespace kinelab_draw {
 
 ImageSize parse_image_size(const kinelab::Params& params) {
@@ -21,7 +23,14 @@ std::string parse_png_file(const kinelab::Params& params) {
   return file;
 }
 
-std::string svg_sibling(const std::string& png_file) { return png_file.substr(0, png_file.size() - 4) + ".svg"; }
+std::string svg_sibling(const std::string& png_file) { return vector_sibling(png_file, VectorFormat::svg); }
+
+std::string vector_twins_text(bool svg, bool pdf) {
+  if (svg && pdf) return " and its SVG and PDF";
+  if (svg) return " and its SVG";
+  if (pdf) return " and its PDF";
+  return "";
+}
 
 std::string trial_name(const kinelab::Metadata& meta, const std::string& fallback) {
   std::string trial = meta.get(kinelab::meta_keys::trial);

@@ -162,11 +162,11 @@ void StickCanvas::draw(const StickPicture& picture, const CanvasText& text) {
 
 void StickCanvas::write_png(const std::filesystem::path& png_path) const { write_rgb_png(parts_->raster->image(), png_path); }
 
-void StickCanvas::write_svg(const std::filesystem::path& svg_path) const {
+void StickCanvas::write_svg(const std::filesystem::path& svg_path, VectorFormat format) const {
   if (!parts_->window)
     parts_->window = std::make_unique<ContextWindow>(parts_->item, parts_->layout.width_px, parts_->layout.height_px);
   parts_->window->render();
-  write_window_svg(parts_->window->window(), svg_path, parts_->title);
+  write_window_svg(parts_->window->window(), svg_path, parts_->title, format);
 }
 
 void StickCanvas::read_rgb(RgbImage& out) const { out = parts_->raster->image(); }
@@ -174,11 +174,12 @@ void StickCanvas::read_rgb(RgbImage& out) const { out = parts_->raster->image();
 const RgbImage& StickCanvas::image() const { return parts_->raster->image(); }
 
 void draw_stick_picture(const StickPicture& picture, const CanvasLayout& layout, const CanvasText& text,
-                        const std::filesystem::path& png_path, const std::filesystem::path& svg_path) {
+                        const std::filesystem::path& png_path, const std::filesystem::path& svg_path,
+                        VectorFormat format) {
   StickCanvas canvas(layout);
   canvas.draw(picture, text);
   if (!png_path.empty()) canvas.write_png(png_path);
-  if (!svg_path.empty()) canvas.write_svg(svg_path);
+  if (!svg_path.empty()) canvas.write_svg(svg_path, format);
 }
 
 }  // namespace kinelab_draw

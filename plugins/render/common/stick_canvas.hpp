@@ -36,7 +36,7 @@ class StickCanvas {
   void draw(const StickPicture& picture, const CanvasText& text);
   /// The last drawing as a PNG / as an SVG titled by its text. Throw kinelab::DataError.
   void write_png(const std::filesystem::path& png_path) const;
-  void write_svg(const std::filesystem::path& svg_path) const;
+  void write_svg(const std::filesystem::path& svg_path, VectorFormat format = VectorFormat::svg) const;
   /// The last drawing's pixels, rows from the top (a copy / the canvas's own, valid until
   /// the next draw: an animation passes them on without copying 2.7 MB a frame).
   void read_rgb(RgbImage& out) const;
@@ -50,6 +50,7 @@ class StickCanvas {
 /// Renders `picture` once and writes a PNG at `png_path` and an SVG at `svg_path`, each only
 /// when its path is not empty. Throws kinelab::DataError when VTK cannot write a file.
 void draw_stick_picture(const StickPicture& picture, const CanvasLayout& layout, const CanvasText& text,
-                        const std::filesystem::path& png_path, const std::filesystem::path& svg_path);
+                        const std::filesystem::path& png_path, const std::filesystem::path& svg_path,
+                        VectorFormat format = VectorFormat::svg);
 
 }  // namespace kinelab_draw

@@ -144,12 +144,13 @@ vtkStandardNewMacro(FourPaneItem);
 }  // namespace
 
 void draw_four_pane_picture(const FourPaneFigure& figure, const FourPaneLayout& layout, const FourPaneText& text,
-                            const std::filesystem::path& png_path, const std::filesystem::path& svg_path) {
+                            const std::filesystem::path& png_path, const std::filesystem::path& svg_path,
+                            kinelab_draw::VectorFormat format) {
   vtkNew<FourPaneItem> item;
   item->figure = &figure;
   item->layout = &layout;
   item->text = &text;
-  kinelab_draw::render_context_item(item, layout.width_px, layout.height_px, png_path, svg_path, text.title);
+  kinelab_draw::render_context_item(item, layout.width_px, layout.height_px, png_path, svg_path, text.title, format);
 }
 
 }  // namespace kinelab_four_pane

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <string>
 
+#include "context_output.hpp"
 #include "four_pane_figure.hpp"
 #include "four_pane_layout.hpp"
 
@@ -16,9 +17,11 @@ struct FourPaneText {
   std::string subtitle;  ///< second line: the instant and the scale
 };
 
-/// Renders `figure` and writes a PNG at `png_path` and an SVG at `svg_path`, each only when
-/// its path is not empty. Throws kinelab::DataError when VTK cannot write a file.
+/// Renders `figure` and writes a PNG at `png_path` and a vector file (`format`: SVG or PDF)
+/// at `svg_path`, each only when its path is not empty. Throws kinelab::DataError when VTK
+/// cannot write a file.
 void draw_four_pane_picture(const FourPaneFigure& figure, const FourPaneLayout& layout, const FourPaneText& text,
-                            const std::filesystem::path& png_path, const std::filesystem::path& svg_path);
+                            const std::filesystem::path& png_path, const std::filesystem::path& svg_path,
+                            kinelab_draw::VectorFormat format = kinelab_draw::VectorFormat::svg);
 
 }  // namespace kinelab_four_pane

@@ -61,8 +61,13 @@ class FourPaneStage final : public kinelab::Stage {
     if (s_.svg)
       ctx.write_artifact_file(kinelab_draw::svg_sibling(s_.file), "four-pane picture (SVG): " + what,
                               [&](const std::filesystem::path& temp) { draw_four_pane_picture(figure, layout, text, {}, temp); });
+    if (s_.pdf)
+      ctx.write_artifact_file(kinelab_draw::vector_sibling(s_.file, kinelab_draw::VectorFormat::pdf),
+                              "four-pane picture (PDF): " + what, [&](const std::filesystem::path& temp) {
+                                draw_four_pane_picture(figure, layout, text, {}, temp, kinelab_draw::VectorFormat::pdf);
+                              });
     ctx.progress(1.0, "drawn");
-    ctx.log().info("drew " + what + " into " + s_.file + (s_.svg ? " and its SVG" : ""));
+    ctx.log().info("drew " + what + " into " + s_.file + kinelab_draw::vector_twins_text(s_.svg, s_.pdf));
     return {};
   }
 

@@ -35,6 +35,7 @@ std::vector<ParamSpec> four_pane_param_specs() {
           .def(Value(Value::List{Value(1600), Value(1200)})),
       ParamSpec::string("file", "PNG artifact name (ends in .png)").def("four_pane.png"),
       ParamSpec::boolean("svg", "Also write the picture as vector SVG, <file stem>.svg").def(false),
+      ParamSpec::boolean("pdf", "Also write the picture as vector PDF, <file stem>.pdf (the SVG's content: lines and text stay vectors)").def(false),
       ParamSpec::string("title", "Title; default: the trial (points meta trial or source_file, else the stage id) and the views")
           .def(""),
   };
@@ -82,6 +83,7 @@ FourPaneSettings parse_four_pane_settings(const kinelab::Params& params, const k
   s.height_px = size.height_px;
   s.file = kinelab_draw::parse_png_file(params);
   s.svg = params.boolean("svg");
+  s.pdf = params.boolean("pdf");
   s.title = params.string("title");
   return s;
 }

@@ -27,6 +27,7 @@ struct FourPaneSettings {
   int width_px = 1600, height_px = 1200;      ///< image size
   std::string file = "four_pane.png";         ///< the PNG's artifact name
   bool svg = false;                           ///< also write <file stem>.svg
+  bool pdf = false;                           ///< also write <file stem>.pdf
   std::string title;                          ///< empty: trial and instant
 };
 

@@ -129,7 +129,8 @@ const char* series_colour(std::size_t k) {
 }
 
 void draw_plot(const PlotData& data, const std::string& title, const std::string& x_label, int width_px,
-               int height_px, const std::filesystem::path& png_path, const std::filesystem::path& svg_path) {
+               int height_px, const std::filesystem::path& png_path, const std::filesystem::path& svg_path,
+               kinelab_draw::VectorFormat format) {
   const double s = std::clamp(std::min(width_px / 1200.0, height_px / 700.0), 0.5, 2.5);
   vtkNew<vtkContextView> view;
   view->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
@@ -184,7 +185,7 @@ void draw_plot(const PlotData& data, const std::string& title, const std::string
   view->GetScene()->AddItem(labels);
   view->GetRenderWindow()->Render();
   if (!png_path.empty()) kinelab_draw::write_window_png(view->GetRenderWindow(), png_path);
-  if (!svg_path.empty()) kinelab_draw::write_window_svg(view->GetRenderWindow(), svg_path, title);
+  if (!svg_path.empty()) kinelab_draw::write_window_svg(view->GetRenderWindow(), svg_path, title, format);
 }
 
 }  // namespace kinelab_plot

@@ -48,7 +48,13 @@ class PlotStage final : public kinelab::Stage {
                               [&](const std::filesystem::path& temp) {
                                 draw_plot(data, title, s_.x_label, s_.width_px, s_.height_px, {}, temp);
                               });
-    ctx.log().info("plotted " + what + " into " + s_.file + (s_.svg ? " and its SVG" : ""));
+    if (s_.pdf)
+      ctx.write_artifact_file(kinelab_draw::vector_sibling(s_.file, kinelab_draw::VectorFormat::pdf), "plot (PDF): " + what,
+                              [&](const std::filesystem::path& temp) {
+                                draw_plot(data, title, s_.x_label, s_.width_px, s_.height_px, {}, temp,
+                                          kinelab_draw::VectorFormat::pdf);
+                              });
+    ctx.log().info("plotted " + what + " into " + s_.file + kinelab_draw::vector_twins_text(s_.svg, s_.pdf));
     return {};
   }
 

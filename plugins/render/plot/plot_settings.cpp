@@ -31,6 +31,7 @@ std::vector<ParamSpec> plot_param_specs() {
           .def(Value(Value::List{Value(1200), Value(700)})),
       ParamSpec::string("file", "PNG artifact name (ends in .png)").def("plot.png"),
       ParamSpec::boolean("svg", "Also write the plot as vector SVG, <file stem>.svg").def(false),
+      ParamSpec::boolean("pdf", "Also write the plot as vector PDF, <file stem>.pdf (the SVG's content: lines and text stay vectors)").def(false),
   };
 }
 
@@ -57,6 +58,7 @@ PlotSettings parse_plot_settings(const kinelab::Params& params) {
   s.height_px = size.height_px;
   s.file = kinelab_draw::parse_png_file(params);
   s.svg = params.boolean("svg");
+  s.pdf = params.boolean("pdf");
   return s;
 }
 

@@ -23,6 +23,7 @@ struct PlotSettings {
   int width_px = 1200, height_px = 700;        ///< image size
   std::string file = "plot.png";               ///< the PNG's artifact name
   bool svg = false;                            ///< also write <file stem>.svg
+  bool pdf = false;                            ///< also write <file stem>.pdf
 };
 
 /// The declaration of every parameter (PluginInfo::params).

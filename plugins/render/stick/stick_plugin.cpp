@@ -60,7 +60,12 @@ class StickStage final : public kinelab::Stage {
         draw_stick_picture(figure, layout, text, {}, temp);
       });
     }
-    ctx.log().info("drew " + what + " into " + s_.file + (s_.svg ? " and its SVG" : ""));
+    if (s_.pdf)
+      ctx.write_artifact_file(kinelab_draw::vector_sibling(s_.file, kinelab_draw::VectorFormat::pdf),
+                              "stick pictures (PDF): " + what, [&](const std::filesystem::path& temp) {
+                                draw_stick_picture(figure, layout, text, {}, temp, kinelab_draw::VectorFormat::pdf);
+                              });
+    ctx.log().info("drew " + what + " into " + s_.file + kinelab_draw::vector_twins_text(s_.svg, s_.pdf));
     return {};
   }
 

@@ -34,6 +34,7 @@ std::vector<ParamSpec> stick_param_specs() {
   specs.push_back(kinelab_draw::highlight_param_spec());
   specs.push_back(ParamSpec::string("file", "PNG artifact name (ends in .png)").def("stick.png"));
   specs.push_back(ParamSpec::boolean("svg", "Also write the picture as vector SVG, <file stem>.svg").def(false));
+  specs.push_back(ParamSpec::boolean("pdf", "Also write the picture as vector PDF, <file stem>.pdf (the SVG's content: lines and text stay vectors)").def(false));
   specs.push_back(ParamSpec::string("title", "Title; default: the trial (points meta trial or source_file, else the "
                                              "stage id) and the view")
                       .def(""));
@@ -46,6 +47,7 @@ StickSettings parse_stick_settings(const kinelab::Params& params, const kinelab:
   s.interval_s = params.number("interval_s");
   s.file = kinelab_draw::parse_png_file(params);
   s.svg = params.boolean("svg");
+  s.pdf = params.boolean("pdf");
   s.trajectory_over_trial = params.string("trajectory_over") == "trial";
   s.highlight = kinelab_draw::parse_highlight(params, model);
   if (model.links.empty())

@@ -25,6 +25,7 @@ struct StickSettings : kinelab_draw::ViewSettings {
   double interval_s = 1.0 / 12;   ///< time between drawn frames, s
   std::string file = "stick.png";  ///< the PNG's artifact name
   bool svg = false;                ///< also write <file stem>.svg (vector)
+  bool pdf = false;                ///< also write <file stem>.pdf (vector)
   bool trajectory_over_trial = false;  ///< paths through every frame of the trial, not the window
   std::vector<kinelab_draw::LinkName> highlight;  ///< links drawn thicker in the highlight colour
 };
