@@ -13,7 +13,7 @@ find_package(ZLIB REQUIRED)
 add_library(kinelab_render_draw STATIC
   time_bound.cpp frame_sampling.cpp picture_params.cpp view_settings.cpp body_lines.cpp highlight_links.cpp axis_ticks.cpp zoom_fit.cpp canvas_layout.cpp
   context_paint.cpp context_output.cpp stick_canvas.cpp x_display.cpp
-  coverage_raster.cpp stroke_geometry.cpp text_bitmaps.cpp raster_device_2d.cpp raster_painter.cpp
+  coverage_raster.cpp stroke_geometry.cpp text_bitmaps.cpp raster_device_2d.cpp raster_painter.cpp vector_twins.cpp
   event_marks.cpp label_stacking.cpp event_paint.cpp)
 set_target_properties(kinelab_render_draw PROPERTIES
   POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)

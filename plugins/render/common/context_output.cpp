@@ -52,10 +52,6 @@ void write_window_png(vtkRenderWindow* window, const std::filesystem::path& png_
   write_rgb_png(image, png_path);
 }
 
-std::string vector_sibling(const std::string& png_file, VectorFormat format) {
-  return png_file.substr(0, png_file.size() - 4) + (format == VectorFormat::pdf ? ".pdf" : ".svg");
-}
-
 // gl2ps writes <prefix>.svg or <prefix>.pdf: export beside the target, then move it there.
 void write_window_svg(vtkRenderWindow* window, const std::filesystem::path& svg_path, const std::string& title,
                       VectorFormat format) {

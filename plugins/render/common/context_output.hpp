@@ -46,9 +46,6 @@ void write_rgb_png(const RgbImage& image, const std::filesystem::path& png_path,
 /// Context2D lines, shapes and text as PDF drawing and text operators).
 enum class VectorFormat { svg, pdf };
 
-/// "x.svg" / "x.pdf" beside a picture "x.png".
-std::string vector_sibling(const std::string& png_file, VectorFormat format);
-
 /// Draws `item` at `width_px` x `height_px` and writes a PNG at `png_path` (painted on the CPU:
 /// raster_painter.hpp) and a vector file (`format`) titled `title` at `svg_path` (an OpenGL
 /// window and gl2ps), each only when its path is not empty. Throws kinelab::DataError when a

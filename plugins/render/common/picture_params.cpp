@@ -5,8 +5,6 @@
 
 #include <kinelab/error.hpp>
 
-#include "context_output.hpp"
-
 namespace kinelab_draw {
 
 ImageSize parse_image_size(const kinelab::Params& params) {
@@ -21,15 +19,6 @@ std::string parse_png_file(const kinelab::Params& params) {
   if (file.size() < 5 || file.substr(file.size() - 4) != ".png")
     throw kinelab::ParamError("file", "the picture is a PNG: the name must end in .png, got '" + file + "'");
   return file;
-}
-
-std::string svg_sibling(const std::string& png_file) { return vector_sibling(png_file, VectorFormat::svg); }
-
-std::string vector_twins_text(bool svg, bool pdf) {
-  if (svg && pdf) return " and its SVG and PDF";
-  if (svg) return " and its SVG";
-  if (pdf) return " and its PDF";
-  return "";
 }
 
 std::string trial_name(const kinelab::Metadata& meta, const std::string& fallback) {

@@ -19,11 +19,6 @@ ImageSize parse_image_size(const kinelab::Params& params);
 /// Parameter `file`, which must end in .png. Throws kinelab::ParamError.
 std::string parse_png_file(const kinelab::Params& params);
 
-/// "<stem>.svg" for "<stem>.png".
-std::string svg_sibling(const std::string& png_file);
-
-/// The log's "and its SVG", "and its PDF", "and its SVG and PDF" or nothing.
-std::string vector_twins_text(bool svg, bool pdf);
 
 /// The trial's name for a default title: the data's meta `trial`, else the name of its
 /// `source_file`, else `fallback` (the renderers pass their stage id).

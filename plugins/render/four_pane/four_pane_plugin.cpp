@@ -12,6 +12,7 @@
 #include "four_pane_settings.hpp"
 #include "event_marks.hpp"
 #include "picture_params.hpp"
+#include "vector_twins.hpp"
 #include "x_display.hpp"
 
 namespace {
@@ -58,14 +59,10 @@ class FourPaneStage final : public kinelab::Stage {
     ctx.write_artifact_file(s_.file, "four-pane picture (PNG): " + what, [&](const std::filesystem::path& temp) {
       draw_four_pane_picture(figure, layout, text, temp, {});
     });
-    if (s_.svg)
-      ctx.write_artifact_file(kinelab_draw::svg_sibling(s_.file), "four-pane picture (SVG): " + what,
-                              [&](const std::filesystem::path& temp) { draw_four_pane_picture(figure, layout, text, {}, temp); });
-    if (s_.pdf)
-      ctx.write_artifact_file(kinelab_draw::vector_sibling(s_.file, kinelab_draw::VectorFormat::pdf),
-                              "four-pane picture (PDF): " + what, [&](const std::filesystem::path& temp) {
-                                draw_four_pane_picture(figure, layout, text, {}, temp, kinelab_draw::VectorFormat::pdf);
-                              });
+    kinelab_draw::write_vector_twins(ctx, s_.file, "four-pane picture", what, s_.svg, s_.pdf,
+                                     [&](const std::filesystem::path& temp, kinelab_draw::VectorFormat format) {
+                                       draw_four_pane_picture(figure, layout, text, {}, temp, format);
+                                     });
     ctx.progress(1.0, "drawn");
     ctx.log().info("drew " + what + " into " + s_.file + kinelab_draw::vector_twins_text(s_.svg, s_.pdf));
     return {};

@@ -7,6 +7,7 @@
 #include "plot_chart.hpp"
 #include "plot_data.hpp"
 #include "plot_settings.hpp"
+#include "vector_twins.hpp"
 #include "x_display.hpp"
 
 namespace {
@@ -43,17 +44,10 @@ class PlotStage final : public kinelab::Stage {
     ctx.write_artifact_file(s_.file, "plot (PNG): " + what, [&](const std::filesystem::path& temp) {
       draw_plot(data, title, s_.x_label, s_.width_px, s_.height_px, temp, {});
     });
-    if (s_.svg)
-      ctx.write_artifact_file(kinelab_draw::svg_sibling(s_.file), "plot (SVG): " + what,
-                              [&](const std::filesystem::path& temp) {
-                                draw_plot(data, title, s_.x_label, s_.width_px, s_.height_px, {}, temp);
-                              });
-    if (s_.pdf)
-      ctx.write_artifact_file(kinelab_draw::vector_sibling(s_.file, kinelab_draw::VectorFormat::pdf), "plot (PDF): " + what,
-                              [&](const std::filesystem::path& temp) {
-                                draw_plot(data, title, s_.x_label, s_.width_px, s_.height_px, {}, temp,
-                                          kinelab_draw::VectorFormat::pdf);
-                              });
+    kinelab_draw::write_vector_twins(ctx, s_.file, "plot", what, s_.svg, s_.pdf,
+                                     [&](const std::filesystem::path& temp, kinelab_draw::VectorFormat format) {
+                                       draw_plot(data, title, s_.x_label, s_.width_px, s_.height_px, {}, temp, format);
+                                     });
     ctx.log().info("plotted " + what + " into " + s_.file + kinelab_draw::vector_twins_text(s_.svg, s_.pdf));
     return {};
   }

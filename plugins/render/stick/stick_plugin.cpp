@@ -9,6 +9,7 @@
 #include "stick_figure.hpp"
 #include "frame_sampling.hpp"
 #include "stick_settings.hpp"
+#include "vector_twins.hpp"
 #include "x_display.hpp"
 
 namespace {
@@ -54,17 +55,10 @@ class StickStage final : public kinelab::Stage {
     ctx.write_artifact_file(s_.file, "stick pictures (PNG): " + what, [&](const std::filesystem::path& temp) {
       draw_stick_picture(figure, layout, text, temp, {});
     });
-    if (s_.svg) {
-      const std::string svg = kinelab_draw::svg_sibling(s_.file);
-      ctx.write_artifact_file(svg, "stick pictures (SVG): " + what, [&](const std::filesystem::path& temp) {
-        draw_stick_picture(figure, layout, text, {}, temp);
-      });
-    }
-    if (s_.pdf)
-      ctx.write_artifact_file(kinelab_draw::vector_sibling(s_.file, kinelab_draw::VectorFormat::pdf),
-                              "stick pictures (PDF): " + what, [&](const std::filesystem::path& temp) {
-                                draw_stick_picture(figure, layout, text, {}, temp, kinelab_draw::VectorFormat::pdf);
-                              });
+    kinelab_draw::write_vector_twins(ctx, s_.file, "stick pictures", what, s_.svg, s_.pdf,
+                                     [&](const std::filesystem::path& temp, kinelab_draw::VectorFormat format) {
+                                       draw_stick_picture(figure, layout, text, {}, temp, format);
+                                     });
     ctx.log().info("drew " + what + " into " + s_.file + kinelab_draw::vector_twins_text(s_.svg, s_.pdf));
     return {};
   }
