@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 
 #include <kinelab/error.hpp>
 #include <kinelab/io/csv_table.hpp>
@@ -169,7 +170,8 @@ namespace {
 // file gets one more row: the rotation between its computed and its true frame
 // (orientation_error.hpp), the error that means something where Θ and Φ alone do not.
 void add_orientation_rows(Table& t, Section& s, const SeriesLookup& series,
-                          const std::vector<std::pair<std::string, std::filesystem::path>>& truth_series) {
+                          const std::vector<std::pair<std::string, std::filesystem::path>>& truth_series,
+                          const std::map<std::filesystem::path, kinelab::io::CsvTable>& truth_tables) {
   auto file_of = [&](const std::string& name) -> const std::filesystem::path* {
     for (const auto& [n, f] : truth_series)
       if (n == name) return &f;
@@ -183,7 +185,7 @@ void add_orientation_rows(Table& t, Section& s, const SeriesLookup& series,
     const auto* psi_file = file_of(segment + "_psi");
     const auto* phi_file = file_of(segment + "_phi");
     if (!psi_file || !phi_file || *psi_file != file || *phi_file != file) continue;
-    const kinelab::io::CsvTable table = kinelab::io::read_csv(file);
+    const kinelab::io::CsvTable& table = truth_tables.at(file);
     const auto time_col = table.column("time_s");
     const auto c_theta = table.column(segment + "_theta"), c_psi = table.column(segment + "_psi"),
                c_phi = table.column(segment + "_phi");
@@ -234,9 +236,13 @@ Section truth_section(const kinelab::Points3D* points, const std::optional<std::
   }
   if (!truth_series.empty()) {
     Table t{"Series against their truth (angle errors wrapped to ±180°)", {"series", "truth file", "samples", "RMSE", "largest error"}, {}};
+    // Each truth file is read once, however many series it holds (thigh_euler.csv: three).
+    std::map<std::filesystem::path, kinelab::io::CsvTable> truth_tables;
+    for (const auto& [name, file] : truth_series)
+      if (!truth_tables.contains(file)) truth_tables.emplace(file, kinelab::io::read_csv(file));
     for (const auto& [name, file] : truth_series) {
       const SeriesRef ref = series.find(name, "truth_series." + name);
-      const kinelab::io::CsvTable table = kinelab::io::read_csv(file);
+      const kinelab::io::CsvTable& table = truth_tables.at(file);
       const auto time_col = table.column("time_s");
       if (!time_col) throw kinelab::DataError(file.string() + ": no time_s column");
       std::optional<std::size_t> value_col = table.column(name);
@@ -259,7 +265,7 @@ Section truth_section(const kinelab::Points3D* points, const std::optional<std::
       t.rows.push_back({name, file.filename().string(), std::to_string(rms.n), format_with_unit(rms.value(), unit),
                         format_with_unit(largest, unit)});
     }
-    add_orientation_rows(t, s, series, truth_series);
+    add_orientation_rows(t, s, series, truth_series, truth_tables);
     s.tables.push_back(std::move(t));
   }
   return s;
