@@ -11,8 +11,6 @@
 namespace kinelab::tools {
 namespace {
 
-std::string json_string(std::string_view s) { return kinelab::json_quote(s); }
-
 // Shortest text that reads back as the same double, always with a '.' or an exponent so
 // the host reads it back as a number and not as an integer.
 std::string number_text(double d) {
@@ -50,7 +48,7 @@ void write_value(std::ostream& s, const Value& v) {
     case Value::Type::boolean: s << (v.as_bool() ? "true" : "false"); break;
     case Value::Type::integer: s << v.as_integer(); break;
     case Value::Type::number: s << number_text(v.as_number()); break;
-    case Value::Type::string: s << json_string(v.as_string()); break;
+    case Value::Type::string: s << kinelab::json_quote(v.as_string()); break;
     case Value::Type::list: {
       s << "[";
       bool first = true;
@@ -66,7 +64,7 @@ void write_value(std::ostream& s, const Value& v) {
       s << "{";
       bool first = true;
       for (const auto& [k, e] : v.as_map()) {
-        s << (first ? "" : ", ") << json_string(k) << ": ";
+        s << (first ? "" : ", ") << kinelab::json_quote(k) << ": ";
         write_value(s, e);
         first = false;
       }
@@ -85,16 +83,16 @@ void write_ports(std::ostream& s, const std::vector<PortSpec>& ports) {
   s << "[";
   for (std::size_t i = 0; i < ports.size(); ++i) {
     const auto& p = ports[i];
-    s << (i ? ",\n      " : "\n      ") << "{\"name\": " << json_string(p.name) << ", \"kind\": " << json_string(to_string(p.kind))
-      << ", \"count\": " << json_string(count_text(p.count)) << ", \"doc\": " << json_string(p.doc) << "}";
+    s << (i ? ",\n      " : "\n      ") << "{\"name\": " << kinelab::json_quote(p.name) << ", \"kind\": " << kinelab::json_quote(to_string(p.kind))
+      << ", \"count\": " << kinelab::json_quote(count_text(p.count)) << ", \"doc\": " << kinelab::json_quote(p.doc) << "}";
   }
   s << (ports.empty() ? "]" : "\n    ]");
 }
 
 void write_declaration(std::ostream& s, const PluginInfo& info) {
-  s << "{\n    \"struct_size\": " << info.struct_size << ",\n    \"name\": " << json_string(info.name) << ",\n    \"kind\": " << json_string(to_string(info.kind))
-    << ",\n    \"version\": " << json_string(info.version) << ",\n    \"summary\": " << json_string(info.summary)
-    << ",\n    \"doc\": " << json_string(info.doc) << ",\n    \"needs_model\": " << (info.needs_model ? "true" : "false")
+  s << "{\n    \"struct_size\": " << info.struct_size << ",\n    \"name\": " << kinelab::json_quote(info.name) << ",\n    \"kind\": " << kinelab::json_quote(to_string(info.kind))
+    << ",\n    \"version\": " << kinelab::json_quote(info.version) << ",\n    \"summary\": " << kinelab::json_quote(info.summary)
+    << ",\n    \"doc\": " << kinelab::json_quote(info.doc) << ",\n    \"needs_model\": " << (info.needs_model ? "true" : "false")
     << ",\n    \"needs_display\": " << (info.needs_display ? "true" : "false") << ",\n    \"inputs\": ";
   write_ports(s, info.inputs);
   s << ",\n    \"outputs\": ";
@@ -102,8 +100,8 @@ void write_declaration(std::ostream& s, const PluginInfo& info) {
   s << ",\n    \"params\": [";
   for (std::size_t i = 0; i < info.params.size(); ++i) {
     const auto& p = info.params[i];
-    s << (i ? ",\n      " : "\n      ") << "{\"name\": " << json_string(p.name) << ", \"type\": " << json_string(to_string(p.type))
-      << ", \"unit\": " << json_string(p.unit_) << ", \"required\": " << (p.required_ ? "true" : "false")
+    s << (i ? ",\n      " : "\n      ") << "{\"name\": " << kinelab::json_quote(p.name) << ", \"type\": " << kinelab::json_quote(to_string(p.type))
+      << ", \"unit\": " << kinelab::json_quote(p.unit_) << ", \"required\": " << (p.required_ ? "true" : "false")
       << ", \"has_default\": " << (p.default_ ? "true" : "false") << ", \"default\": ";
     if (p.default_) write_value(s, *p.default_);
     else s << "null";
@@ -112,8 +110,8 @@ void write_declaration(std::ostream& s, const PluginInfo& info) {
     s << ", \"max\": ";
     write_bound(s, p.max_);
     s << ", \"choices\": [";
-    for (std::size_t c = 0; c < p.choices_.size(); ++c) s << (c ? ", " : "") << json_string(p.choices_[c]);
-    s << "], \"doc\": " << json_string(p.doc) << "}";
+    for (std::size_t c = 0; c < p.choices_.size(); ++c) s << (c ? ", " : "") << kinelab::json_quote(p.choices_[c]);
+    s << "], \"doc\": " << kinelab::json_quote(p.doc) << "}";
   }
   s << (info.params.empty() ? "]" : "\n    ]") << "\n  }";
 }
@@ -123,7 +121,7 @@ void write_abi(std::ostream& s, const AbiRecord& r) {
   std::string compiler(r.compiler_id, strnlen(r.compiler_id, sizeof r.compiler_id));
   s << "{\"magic\": " << r.magic << ", \"record_size\": " << r.record_size << ", \"record_version\": " << r.record_version
     << ", \"sdk_major\": " << r.sdk_major << ", \"sdk_minor\": " << r.sdk_minor << ", \"sdk_patch\": " << r.sdk_patch
-    << ",\n          \"compiler_id\": " << json_string(compiler) << ", \"compiler_major\": " << r.compiler_major
+    << ",\n          \"compiler_id\": " << kinelab::json_quote(compiler) << ", \"compiler_major\": " << r.compiler_major
     << ", \"cxx_abi\": " << r.cxx_abi << ", \"glibcxx_cxx11_abi\": " << r.glibcxx_cxx11_abi
     << ",\n          \"eigen_version\": " << r.eigen_version << ", \"eigen_max_align_bytes\": " << r.eigen_max_align_bytes
     << ", \"pointer_bits\": " << r.pointer_bits << "}";
@@ -140,14 +138,14 @@ std::optional<std::string> unwritable(const PluginInfo& info) {
 
 std::string manifest_json(const ManifestContents& m) {
   std::ostringstream s;
-  s << "{\n  \"kinelab_manifest\": " << kManifestFormat << ",\n  \"library\": {\"file\": " << json_string(m.file)
-    << ", \"size\": " << m.size << ", \"sha256\": " << json_string(m.sha256) << "},\n  \"abi\": ";
+  s << "{\n  \"kinelab_manifest\": " << kManifestFormat << ",\n  \"library\": {\"file\": " << kinelab::json_quote(m.file)
+    << ", \"size\": " << m.size << ", \"sha256\": " << kinelab::json_quote(m.sha256) << "},\n  \"abi\": ";
   if (m.abi) write_abi(s, *m.abi);
   else s << "null";
   s << ",\n  \"declaration\": ";
   if (m.declaration) write_declaration(s, *m.declaration);
   else s << "null";
-  s << ",\n  \"problem\": " << json_string(m.problem) << "\n}\n";
+  s << ",\n  \"problem\": " << kinelab::json_quote(m.problem) << "\n}\n";
   return s.str();
 }
 
