@@ -374,12 +374,12 @@ int cmd_run(const Args& a) {
   RunSummary summary(pipeline->config.summary);
   if (!pipeline->config.summary.empty())
     options.on_stage_outputs = [&](const std::string& id, const Outputs& o) { summary.on_stage(id, o); };
-  // Hashing the inputs (tens of MB in a large capture) while the "running" record's flushes
-  // are under way. Not on a thread beside the stages: they keep both cores busy, and a
-  // measured thread of its own saved no wall time (docs/benchmarks.md#fixed-cost).
+  // Hashing the inputs (tens of MB in a large capture) beside the stages, at the lowest
+  // priority: only on a core they leave idle (docs/benchmarks.md#fixed-cost).
   FileHashCache hashes;
-  const RunFingerprint fingerprint = run_fingerprint(*pipeline, hashes);
+  BackgroundFingerprint fingerprint_task(*pipeline, hashes);
   RunResult result = run_pipeline(*pipeline, *out, options, log);
+  const RunFingerprint fingerprint = fingerprint_task.get();
   // The terminal gets the error once, below; run.log gets it here.
   if (!result.ok) loggers.file_log->error("{}", result.error);
   try {
@@ -421,6 +421,7 @@ int cmd_run(const Args& a) {
 int cmd_plugins(const Args& a) {
   if (!a.positional.empty()) throw UsageError("'plugins' takes no arguments (use --config CONFIG for a config's plugin_paths)");
   PluginRegistry registry;
+  registry.hash_libraries_at_scan(true);  // a listing checks every manifest against its library's bytes
   std::vector<std::filesystem::path> config_paths;
   if (a.config) {
     try {
@@ -452,6 +453,7 @@ int cmd_plugins(const Args& a) {
 
 int cmd_describe(const Args& a) {
   PluginRegistry registry;
+  registry.hash_libraries_at_scan(true);
   scan_all(registry, a, {});
   if (a.markdown && a.json) throw UsageError("choose one of --markdown and --json");
   if (a.all) {

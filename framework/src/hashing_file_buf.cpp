@@ -16,7 +16,7 @@ HashingFileBuf::HashingFileBuf(const std::filesystem::path& file) : buffer_(kBuf
   fd_ = ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC | O_NOFOLLOW, 0666);
   if (fd_ >= 0) {
     setp(buffer_.data(), buffer_.data() + buffer_.size());
-    writeback_ = WritebackStarter(fd_);
+    flusher_ = std::make_unique<BackgroundFlusher>(fd_);
   }
 }
 
@@ -38,7 +38,7 @@ bool HashingFileBuf::write_through(const char* data, std::size_t size) {
     size -= static_cast<std::size_t>(n);
     file_pos_ += n;
   }
-  writeback_.written_up_to(file_pos_);
+  flusher_->written_up_to(file_pos_);
   return true;
 }
 
@@ -87,7 +87,7 @@ HashingFileBuf::pos_type HashingFileBuf::seekoff(off_type off, std::ios_base::se
   const off_t at = ::lseek(fd_, static_cast<off_t>(off), whence);
   if (at < 0) return pos_type(off_type(-1));
   seeked_ = true;  // the bytes are no longer hashed in file order
-  writeback_.stop();
+  flusher_->stop();
   file_pos_ = at;
   return pos_type(off_type(at));
 }
@@ -99,6 +99,9 @@ HashingFileBuf::pos_type HashingFileBuf::seekpos(pos_type pos, std::ios_base::op
 bool HashingFileBuf::close(bool flush_to_disk) {
   if (fd_ < 0) return false;
   const bool flushed = flush_buffer();
+  // Before the fsync and the close: the thread's fdatasync uses the descriptor, and an I/O
+  // error it saw is not reported again to the fsync below.
+  const bool background_ok = flusher_->finish();
   // The bytes reach the disk before the file counts as written (it is renamed into place next).
   int synced = 0;
   if (flush_to_disk) {
@@ -108,7 +111,7 @@ bool HashingFileBuf::close(bool flush_to_disk) {
   const bool closed = ::close(fd_) == 0;
   fd_ = -1;
   setp(nullptr, nullptr);
-  if (!flushed || synced != 0 || !closed) failed_ = true;
+  if (!flushed || !background_ok || synced != 0 || !closed) failed_ = true;
   if (!failed_ && !seeked_) digest_ = hash_.hex();
   return !failed_;
 }

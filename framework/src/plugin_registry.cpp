@@ -16,6 +16,7 @@
 #include <boost/dll/runtime_symbol_info.hpp>
 
 #include "kinelab/host/param_checker.hpp"
+#include "kinelab/host/sha256.hpp"
 
 namespace kinelab::host {
 namespace {
@@ -180,25 +181,33 @@ void PluginRegistry::scan(const SearchPath& path) {
     refuse(path.dir, why + "; no plugin in it is loaded");
     return;
   }
+  // The folder is resolved once; only a library that is a symbolic link is resolved on its
+  // own (a few system calls per path component, dear on a virtual machine).
+  std::error_code cec;
+  const auto dir = std::filesystem::weakly_canonical(path.dir, cec);
   std::vector<std::filesystem::path> files;
   for (const auto& entry : std::filesystem::directory_iterator(path.dir, ec))
-    if (entry.is_regular_file() && is_plugin_file(entry.path())) files.push_back(entry.path());
+    if (entry.is_regular_file() && is_plugin_file(entry.path())) {
+      std::error_code fec;
+      files.push_back(entry.is_symlink() || cec ? std::filesystem::weakly_canonical(entry.path(), fec)
+                                                : dir / entry.path().filename());
+    }
   std::sort(files.begin(), files.end());
-  for (const auto& f : files) add_library(f, path.origin);
+  for (const auto& f : files) add_library(f, cec ? std::filesystem::path() : dir, path.origin);
 }
 
-void PluginRegistry::add_library(const std::filesystem::path& file_in, SearchOrigin origin) {
-  std::error_code fec;
-  const auto file = std::filesystem::weakly_canonical(file_in, fec);
+void PluginRegistry::add_library(const std::filesystem::path& file, const std::filesystem::path& checked_dir,
+                                 SearchOrigin origin) {
   // The same folder listed twice (bundle and KINELAB_PLUGIN_PATH) is not a duplicate.
   if (std::find(loaded_files_.begin(), loaded_files_.end(), file) != loaded_files_.end()) return;
   loaded_files_.push_back(file);
   if (auto why = unsafe_permissions(file, "the library"); !why.empty()) return refuse(file, why);
   // A symbolic link in a plugin folder: the folder that holds the real library counts too.
-  if (auto why = unsafe_permissions(file.parent_path(), "the folder of the library"); !why.empty())
-    return refuse(file, why);
+  if (file.parent_path() != checked_dir)
+    if (auto why = unsafe_permissions(file.parent_path(), "the folder of the library"); !why.empty())
+      return refuse(file, why);
 
-  auto check = check_manifest(file);
+  auto check = check_manifest(file, hash_at_scan_ || policy_ == LoadPolicy::all);
   const std::string fix = "; the library was loaded to read its declaration (rebuild the plugin: "
                           "kinelab_add_plugin() writes its manifest)";
   if (check.state != ManifestState::ok) return add_loaded(file, origin, check.why + fix);
@@ -226,7 +235,8 @@ void PluginRegistry::add_library(const std::filesystem::path& file_in, SearchOri
   entry.origin = origin;
   entry.abi = *m.abi;
   entry.declared = std::move(*m.declaration);
-  entry.sha256 = m.sha256;  // check_manifest found the library's bytes to have this hash
+  entry.manifest_sha256 = m.sha256;
+  if (hash_at_scan_) entry.sha256 = m.sha256;  // check_manifest found the library's bytes to have this hash
   add_plugin(std::move(entry));
 }
 
@@ -281,6 +291,18 @@ const LoadedPlugin* PluginRegistry::find(const std::string& name) const {
   if (auto d = declaration_difference(p.declared, o.plugin->info())) {
     p.manifest_note = difference_note(*d);
     p.manifest_differs = true;
+  }
+  if (p.sha256.empty()) {  // the scan checked the size only: the bytes now
+    try {
+      p.sha256 = sha256_file(p.file);
+    } catch (const std::exception&) {
+      // Loaded a moment ago but unreadable now: the fingerprint hashes it again and says "missing".
+    }
+    if (!p.sha256.empty() && p.sha256 != p.manifest_sha256 && !p.manifest_differs) {
+      p.manifest_note = "manifest " + manifest_path_for(p.file).filename().string() +
+                        " is stale: the library's SHA-256 differs (its declaration was read from the library)";
+      p.manifest_differs = true;
+    }
   }
   p.plugin = std::move(o.plugin);
   p.library = std::move(o.library);

@@ -1,5 +1,8 @@
 #include "kinelab/host/run_fingerprint.hpp"
 
+#include <pthread.h>
+#include <sched.h>
+
 #include <algorithm>
 #include <system_error>
 
@@ -48,6 +51,45 @@ RunFingerprint run_fingerprint(const ValidatedPipeline& pipeline, FileHashCache&
   }
   fp.sha256 = sha256_hex(t);
   return fp;
+}
+
+namespace {
+
+/// Sets the scheduling policy of `thread` (priority 0: the only one SCHED_IDLE and
+/// SCHED_OTHER have). A refusal only costs wall time: the hash is the same.
+void set_policy(std::thread& thread, int policy) {
+  sched_param zero{};
+  ::pthread_setschedparam(thread.native_handle(), policy, &zero);
+}
+
+}  // namespace
+
+BackgroundFingerprint::BackgroundFingerprint(const ValidatedPipeline& pipeline, FileHashCache& hashes)
+    : result_(promise_.get_future()) {
+  thread_ = std::thread([this, &pipeline, &hashes] {
+    try {
+      promise_.set_value(run_fingerprint(pipeline, hashes));
+    } catch (...) {
+      promise_.set_exception(std::current_exception());
+    }
+  });
+  // Set from here, not by the thread itself: get() below may come before the thread runs.
+  set_policy(thread_, SCHED_IDLE);
+}
+
+BackgroundFingerprint::~BackgroundFingerprint() {
+  if (thread_.joinable()) {
+    set_policy(thread_, SCHED_OTHER);
+    thread_.join();
+  }
+}
+
+RunFingerprint BackgroundFingerprint::get() {
+  if (thread_.joinable()) {
+    set_policy(thread_, SCHED_OTHER);
+    thread_.join();
+  }
+  return result_.get();
 }
 
 }  // namespace kinelab::host

@@ -73,7 +73,7 @@ endfunction()
 host_test(host_units_test SOURCES sha256_test.cpp yaml_value_test.cpp suggest_test.cpp json_writer_test.cpp
                                   param_checker_test.cpp output_folder_test.cpp hashing_file_buf_test.cpp yaml_limits_test.cpp
                                   declaration_test.cpp data_kinds_test.cpp number_text_test.cpp
-                                  progress_reporter_test.cpp
+                                  progress_reporter_test.cpp run_fingerprint_test.cpp
                                   registry_test.cpp abi_rule_test.cpp virtual_display_unit_test.cpp
           LIBRARIES kinelab_host)
 host_test(host_plugins_test SOURCES plugin_discovery_test.cpp broken_plugin_test.cpp plugin_manifest_test.cpp plugin_security_test.cpp

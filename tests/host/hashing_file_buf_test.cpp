@@ -1,17 +1,20 @@
 // HashingFileBuf: the bytes it writes are the bytes given, in order, whatever the sizes of
 // the writes (buffered, larger than the buffer, single characters); its SHA-256 equals
 // sha256sum's of the file; a seek withdraws the hash (and OutputFolder then hashes the file
-// itself); a failing write is reported; the writeback of whole 8 MiB chunks starts while
-// the file is written (WritebackStarter).
+// itself); a failing write is reported; a thread makes the file durable every 4 MiB while
+// it is written (BackgroundFlusher).
 #include <fcntl.h>
 #include <unistd.h>
 
 #include <gtest/gtest.h>
 
 #include <ostream>
+#include <chrono>
 #include <random>
+#include <thread>
 
 #include "host_test_helpers.hpp"
+#include "kinelab/host/background_flusher.hpp"
 #include "kinelab/host/hashing_file_buf.hpp"
 #include "kinelab/host/output_folder.hpp"
 
@@ -95,12 +98,21 @@ TEST(HostHashingFileBuf, AFileThatCannotBeCreatedIsNotOpen) {
 
 }  // namespace
 
-// The kernel's writeback is started every whole 8 MiB chunk while the file is written
-// (sync_file_range accepted each request), so close()'s fsync has only the tail left; the
-// bytes and the hash are those of an unchunked write.
-TEST(HostHashingFileBuf, StartsTheWritebackOfEachWholeChunkWhileWriting) {
+/// Polls `done` every millisecond for up to 30 s (a background fdatasync on a slow disk).
+template <class F>
+bool eventually(F done) {
+  for (int i = 0; i < 30000; ++i) {
+    if (done()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  return done();
+}
+
+// While the file is still open, a thread makes it durable chunk by chunk (every 4 MiB
+// written), so close()'s fsync has only the tail left; the bytes and the hash are those of
+// a file written without it.
+TEST(HostHashingFileBuf, MakesTheFileDurableChunkByChunkWhileWriting) {
   TempDir dir;
-  constexpr std::int64_t chunk = kinelab::host::WritebackStarter::kDefaultChunkBytes;
   std::string block(std::size_t{1} << 20, '\0');
   std::mt19937 rng(5);
   for (auto& c : block) c = static_cast<char>(rng());
@@ -115,38 +127,48 @@ TEST(HostHashingFileBuf, StartsTheWritebackOfEachWholeChunkWhileWriting) {
   out << "tail";
   expected += "tail";
   out.flush();
-  EXPECT_EQ(file.writeback_started_bytes(), 2 * chunk);  // 16 MiB of 20: whole chunks only
+  // The last request was made at 20 MiB (a whole 4 MiB chunk after the one at 16): it is
+  // taken up without any close.
+  EXPECT_TRUE(eventually([&] { return file.background_durable_bytes() == std::int64_t{20} << 20; }))
+      << file.background_durable_bytes();
   ASSERT_TRUE(file.close());
   EXPECT_EQ(*file.sha256(), th::sha256sum(dir / "big.bin"));
   EXPECT_TRUE(kinelab::test::read_file(dir / "big.bin") == expected);
 }
 
-// The starter itself: whole chunks only, each started once; a descriptor that cannot take
-// sync_file_range (a pipe) stops it without an error, and a stopped one starts nothing.
-TEST(HostWritebackStarter, StartsWholeChunksOnceAndStopsWhereItCannot) {
+// The flusher itself: nothing is asked before a whole chunk is written; a request covers
+// everything written so far; a stopped one asks nothing more; a descriptor that cannot be
+// flushed (a pipe: EINVAL) ends the requests without an error.
+TEST(HostBackgroundFlusher, FlushesWholeChunksAndStopsWhereItCannot) {
   TempDir dir;
   const int fd = ::open((dir / "f.bin").c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   ASSERT_GE(fd, 0);
   const std::string bytes(12288, 'x');
   ASSERT_EQ(::write(fd, bytes.data(), bytes.size()), static_cast<ssize_t>(bytes.size()));
-  kinelab::host::WritebackStarter w(fd, 4096);
-  w.written_up_to(4095);
-  EXPECT_EQ(w.started_bytes(), 0);
-  w.written_up_to(10000);
-  EXPECT_EQ(w.started_bytes(), 8192);
-  w.written_up_to(12000);
-  EXPECT_EQ(w.started_bytes(), 8192);
-  w.written_up_to(12288);
-  EXPECT_EQ(w.started_bytes(), 12288);
-  w.stop();
-  w.written_up_to(1 << 20);
-  EXPECT_EQ(w.started_bytes(), 12288);
+  {
+    kinelab::host::BackgroundFlusher w(fd, 4096);
+    w.written_up_to(4095);
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    EXPECT_EQ(w.durable_bytes(), 0);
+    w.written_up_to(10000);
+    EXPECT_TRUE(eventually([&] { return w.durable_bytes() == 10000; })) << w.durable_bytes();
+    w.written_up_to(12000);  // less than a chunk more than the last request
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    EXPECT_EQ(w.durable_bytes(), 10000);
+    w.stop();
+    w.written_up_to(1 << 20);
+    EXPECT_TRUE(w.finish());
+    EXPECT_EQ(w.durable_bytes(), 10000);
+  }
   ::close(fd);
   int pipe_fds[2];
   ASSERT_EQ(::pipe(pipe_fds), 0);
-  kinelab::host::WritebackStarter p(pipe_fds[1], 4096);
-  p.written_up_to(8192);  // ESPIPE: given up
-  EXPECT_EQ(p.started_bytes(), 0);
+  {
+    kinelab::host::BackgroundFlusher p(pipe_fds[1], 4096);
+    p.written_up_to(8192);  // fdatasync: EINVAL, given up
+    EXPECT_TRUE(p.finish());
+    EXPECT_EQ(p.durable_bytes(), 0);
+  }
   ::close(pipe_fds[0]);
   ::close(pipe_fds[1]);
 }

@@ -1,5 +1,10 @@
 #include "kinelab_tools/sha256.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+
 #include <cstring>
 
 #if defined(__x86_64__) || defined(__i386__)
@@ -7,7 +12,6 @@
 #include <immintrin.h>
 #define KINELAB_SHA_X86 1
 #endif
-#include <fstream>
 #include <stdexcept>
 #include <vector>
 
@@ -170,14 +174,23 @@ std::string sha256_hex(std::string_view data) {
 }
 
 std::string sha256_file(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + file.string());
+  // POSIX reads of 1 MiB: a 30 MB input costs 30 system calls instead of 460 (each one is
+  // dear on a virtual machine; docs/benchmarks.md#fixed-cost).
+  const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw std::runtime_error("cannot read " + file.string());
   Sha256 h;
-  std::vector<char> buf(1 << 16);
-  while (in) {
-    in.read(buf.data(), static_cast<std::streamsize>(buf.size()));
-    h.update(buf.data(), static_cast<std::size_t>(in.gcount()));
+  std::vector<char> buf(std::size_t{1} << 20);
+  while (true) {
+    const ssize_t n = ::read(fd, buf.data(), buf.size());
+    if (n == 0) break;
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      ::close(fd);
+      throw std::runtime_error("cannot read " + file.string());
+    }
+    h.update(buf.data(), static_cast<std::size_t>(n));
   }
+  ::close(fd);
   return h.hex();
 }
 

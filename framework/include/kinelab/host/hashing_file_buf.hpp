@@ -5,19 +5,20 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <streambuf>
 #include <string>
 #include <vector>
 
 #include "kinelab/host/sha256.hpp"
-#include "kinelab/host/writeback_starter.hpp"
+#include "kinelab/host/background_flusher.hpp"
 
 namespace kinelab::host {
 
 /// Writes to a file it creates (or truncates) with POSIX write(2), through a 256 KiB buffer;
-/// a write larger than the buffer goes to the file directly. The writeback of what is
-/// written starts every 8 MiB (WritebackStarter), so close()'s fsync waits for less. Seeking is supported, but the
+/// a write larger than the buffer goes to the file directly. A thread makes what is written
+/// durable every 4 MiB (BackgroundFlusher), so close()'s fsync waits for less. Seeking is supported, but the
 /// running hash then no longer describes the file: sha256() gives nothing and the caller
 /// hashes the file itself.
 class HashingFileBuf final : public std::streambuf {
@@ -38,8 +39,8 @@ class HashingFileBuf final : public std::streambuf {
   /// Lower-case hex SHA-256 of everything written, once closed without error and without
   /// a seek; otherwise nothing.
   std::optional<std::string> sha256() const { return digest_; }
-  /// Bytes from the file's start whose writeback to disk was started before close().
-  std::int64_t writeback_started_bytes() const { return writeback_.started_bytes(); }
+  /// Bytes from the file's start made durable by the background flushes so far.
+  std::int64_t background_durable_bytes() const { return flusher_ ? flusher_->durable_bytes() : 0; }
 
  protected:
   int_type overflow(int_type c) override;
@@ -59,7 +60,7 @@ class HashingFileBuf final : public std::streambuf {
   bool seeked_ = false;
   std::vector<char> buffer_;
   Sha256 hash_;
-  WritebackStarter writeback_;
+  std::unique_ptr<BackgroundFlusher> flusher_;  // set when the file is open
   std::optional<std::string> digest_;
 };
 

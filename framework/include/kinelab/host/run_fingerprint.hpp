@@ -7,6 +7,8 @@
 /// the one it computes now (docs/batch.md#reruns).
 
 #include <filesystem>
+#include <future>
+#include <thread>
 #include <map>
 #include <string>
 #include <utility>
@@ -40,5 +42,27 @@ struct RunFingerprint {
 };
 
 RunFingerprint run_fingerprint(const ValidatedPipeline& pipeline, FileHashCache& hashes);
+
+/// run_fingerprint on a thread of its own, at the lowest priority (SCHED_IDLE) while the
+/// stages run: it gets a core only when they leave one idle (a single-threaded stage, a wait
+/// for the disk), so hashing tens of MB of inputs no longer delays the first stage
+/// (docs/benchmarks.md#fixed-cost). get() raises it to the normal priority before waiting,
+/// so a busy machine cannot starve it. `pipeline` and `hashes` must stay untouched until
+/// get() returns.
+class BackgroundFingerprint {
+ public:
+  BackgroundFingerprint(const ValidatedPipeline& pipeline, FileHashCache& hashes);
+  BackgroundFingerprint(const BackgroundFingerprint&) = delete;
+  BackgroundFingerprint& operator=(const BackgroundFingerprint&) = delete;
+  /// Waits for the thread when get() was not called.
+  ~BackgroundFingerprint();
+  /// The fingerprint (once; rethrows what run_fingerprint threw).
+  RunFingerprint get();
+
+ private:
+  std::promise<RunFingerprint> promise_;
+  std::future<RunFingerprint> result_;
+  std::thread thread_;
+};
 
 }  // namespace kinelab::host
