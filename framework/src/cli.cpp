@@ -421,7 +421,6 @@ int cmd_run(const Args& a) {
 int cmd_plugins(const Args& a) {
   if (!a.positional.empty()) throw UsageError("'plugins' takes no arguments (use --config CONFIG for a config's plugin_paths)");
   PluginRegistry registry;
-  registry.hash_libraries_at_scan(true);  // a listing checks every manifest against its library's bytes
   std::vector<std::filesystem::path> config_paths;
   if (a.config) {
     try {
@@ -453,7 +452,6 @@ int cmd_plugins(const Args& a) {
 
 int cmd_describe(const Args& a) {
   PluginRegistry registry;
-  registry.hash_libraries_at_scan(true);
   scan_all(registry, a, {});
   if (a.markdown && a.json) throw UsageError("choose one of --markdown and --json");
   if (a.all) {

@@ -232,7 +232,7 @@ PluginManifest read_manifest(const std::filesystem::path& manifest_file) {
   return m;
 }
 
-ManifestCheck check_manifest(const std::filesystem::path& library, bool hash_library) {
+ManifestCheck check_manifest(const std::filesystem::path& library) {
   const auto file = manifest_path_for(library);
   std::error_code ec;
   if (!std::filesystem::exists(file, ec)) return {ManifestState::missing, "no manifest " + file.filename().string(), {}};
@@ -245,7 +245,6 @@ ManifestCheck check_manifest(const std::filesystem::path& library, bool hash_lib
   const auto size = std::filesystem::file_size(library, ec);
   if (ec || size != m.size)
     return {ManifestState::stale, "manifest " + file.filename().string() + " is stale: the library's size differs", {}};
-  if (!hash_library) return {ManifestState::ok, "", std::move(m)};
   std::string hash;
   try {
     hash = sha256_file(library);

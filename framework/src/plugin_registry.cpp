@@ -16,7 +16,6 @@
 #include <boost/dll/runtime_symbol_info.hpp>
 
 #include "kinelab/host/param_checker.hpp"
-#include "kinelab/host/sha256.hpp"
 
 namespace kinelab::host {
 namespace {
@@ -207,7 +206,7 @@ void PluginRegistry::add_library(const std::filesystem::path& file, const std::f
     if (auto why = unsafe_permissions(file.parent_path(), "the folder of the library"); !why.empty())
       return refuse(file, why);
 
-  auto check = check_manifest(file, hash_at_scan_ || policy_ == LoadPolicy::all);
+  auto check = check_manifest(file);
   const std::string fix = "; the library was loaded to read its declaration (rebuild the plugin: "
                           "kinelab_add_plugin() writes its manifest)";
   if (check.state != ManifestState::ok) return add_loaded(file, origin, check.why + fix);
@@ -235,8 +234,7 @@ void PluginRegistry::add_library(const std::filesystem::path& file, const std::f
   entry.origin = origin;
   entry.abi = *m.abi;
   entry.declared = std::move(*m.declaration);
-  entry.manifest_sha256 = m.sha256;
-  if (hash_at_scan_) entry.sha256 = m.sha256;  // check_manifest found the library's bytes to have this hash
+  entry.sha256 = m.sha256;  // check_manifest found the library's bytes to have this hash
   add_plugin(std::move(entry));
 }
 
@@ -291,18 +289,6 @@ const LoadedPlugin* PluginRegistry::find(const std::string& name) const {
   if (auto d = declaration_difference(p.declared, o.plugin->info())) {
     p.manifest_note = difference_note(*d);
     p.manifest_differs = true;
-  }
-  if (p.sha256.empty()) {  // the scan checked the size only: the bytes now
-    try {
-      p.sha256 = sha256_file(p.file);
-    } catch (const std::exception&) {
-      // Loaded a moment ago but unreadable now: the fingerprint hashes it again and says "missing".
-    }
-    if (!p.sha256.empty() && p.sha256 != p.manifest_sha256 && !p.manifest_differs) {
-      p.manifest_note = "manifest " + manifest_path_for(p.file).filename().string() +
-                        " is stale: the library's SHA-256 differs (its declaration was read from the library)";
-      p.manifest_differs = true;
-    }
   }
   p.plugin = std::move(o.plugin);
   p.library = std::move(o.library);

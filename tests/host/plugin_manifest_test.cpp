@@ -147,28 +147,6 @@ TEST(HostManifest, AStaleManifestLoadsTheLibraryAndSaysWhy) {
   EXPECT_NE(line_after_library(r.out, lib).find("is stale: the library's size differs"), std::string::npos) << r.out;
 }
 
-// A run checks a manifest against its library's size only, and hashes a library when it
-// loads it for a stage: a manifest of the right size with another SHA-256 is then reported
-// (the declaration the run uses is the library's own).
-TEST(HostManifest, AUsedLibraryIsHashedWhenLoadedAndAStaleManifestReported) {
-  TempDir dir;
-  const auto lib = copy_fixture(dir.path(), "good", "metric", true);
-  edit(manifest_of(lib), R"("sha256": "[0-9a-f]+")", "\"sha256\": \"" + std::string(64, '0') + "\"");
-  TempDir cfg;
-  const auto config = metric_config(cfg, dir.path(), ", with: {landmark: hip}");
-  const auto v = th::cli({"validate", config.string()}, th::plugin_env({}));
-  EXPECT_EQ(v.exit_code, 0) << v.err;
-  EXPECT_NE(v.err.find("warning: " + lib.string() +
-                       ": manifest kinelab-host_fixture_metric.manifest.json is stale: the library's SHA-256 differs"),
-            std::string::npos)
-      << v.err;
-  // With the right hash: no warning.
-  tie_to(manifest_of(lib), lib);
-  const auto ok = th::cli({"validate", config.string()}, th::plugin_env({}));
-  EXPECT_EQ(ok.exit_code, 0) << ok.err;
-  EXPECT_EQ(ok.err.find("stale"), std::string::npos) << ok.err;
-}
-
 TEST(HostManifest, AnUnreadableManifestLoadsTheLibraryAndSaysWhy) {
   TempDir dir;
   const auto lib = copy_fixture(dir.path(), "good", "metric", true);

@@ -41,10 +41,8 @@ struct ManifestCheck {
 /// kinelab-foo.so -> kinelab-foo.manifest.json in the same folder.
 std::filesystem::path manifest_path_for(const std::filesystem::path& library);
 
-/// Reads `library`'s manifest and checks it against the library's size and, with
-/// `hash_library`, its SHA-256 (reading the whole library). Without, a manifest that
-/// matches the size is ok; the registry hashes the library when a pipeline uses it.
-ManifestCheck check_manifest(const std::filesystem::path& library, bool hash_library = true);
+/// Reads `library`'s manifest and checks it against the library's size and SHA-256.
+ManifestCheck check_manifest(const std::filesystem::path& library);
 
 /// Reads a manifest file; throws std::runtime_error with a one-line reason.
 PluginManifest read_manifest(const std::filesystem::path& manifest_file);

@@ -40,13 +40,9 @@ struct LoadedPlugin {
   SearchOrigin origin = SearchOrigin::invalid;
   AbiRecord abi{};                           ///< the record it exported (from the manifest until loaded)
   PluginInfo declared;                       ///< the manifest's declaration, used until loaded
-  /// The library's SHA-256 once computed (by a scan that hashes libraries, or when the
-  /// library is loaded for use), else empty; run fingerprints use it instead of hashing
-  /// the library a second time.
+  /// The library's SHA-256 when the scan computed it (to check its manifest), else empty;
+  /// run fingerprints use it instead of hashing the library a second time.
   std::string sha256;
-  /// The SHA-256 its manifest claims (empty without a manifest); checked against the
-  /// library's bytes when it is loaded for use, if the scan did not hash it.
-  std::string manifest_sha256;
   /// One line when the manifest could not stand in for the library (missing, unreadable,
   /// stale, or its declaration differs from the library's); empty otherwise.
   std::string manifest_note;
@@ -87,10 +83,6 @@ class PluginRegistry {
   /// Scans every `kinelab-*.so` in `path.dir` (not recursive), in name order. A missing
   /// folder is recorded as a refusal only when it came from a config or the command line.
   void scan(const SearchPath& path);
-  /// Whether later scans check each manifest against its library's SHA-256 (reading every
-  /// library: `kinelab plugins` and `describe`) or against its size only (a run, which
-  /// hashes just the libraries it loads, in find()). Default: size only.
-  void hash_libraries_at_scan(bool on) { hash_at_scan_ = on; }
 
   /// The plugin called `name`, its library loaded (and checked: ABI record first, then the
   /// factory and the declaration, compared with the manifest's); nullptr when unknown,
@@ -126,7 +118,6 @@ class PluginRegistry {
   void refuse(const std::filesystem::path& file, std::string reason, std::string plugin = {}) const;
 
   LoadPolicy policy_;
-  bool hash_at_scan_ = false;
   // mutable: find() loads libraries on first use and records what it finds.
   mutable std::map<std::string, LoadedPlugin> plugins_;
   std::map<std::string, std::pair<std::filesystem::path, std::filesystem::path>> conflicts_;
