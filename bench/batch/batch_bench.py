@@ -3,24 +3,30 @@
 and the host's own cost per trial, on synthetic trials of configs/hurdling_season.yaml
 (scripts/make_batch_trials.py). Runs side by side, alternating, R repetitions each:
   loop   N plain `kinelab run` processes one after another (the peer: what a lab scripts
-         without batch)
+         without batch; every trial pays a process start, a plugin scan, library loads)
   j1     kinelab batch --jobs 1 --force
   j2     kinelab batch --jobs 2 --force
+A batch runs its trials in long-lived trial workers (docs/batch.md#trial-workers): one
+process per job that starts, scans the plugins and loads their libraries once and then
+runs trial after trial in-process, through the code of `kinelab run`.
 Figures (medians over the repetitions):
   trials/s of j1 and j2 and their ratio (target: j2 >= 1.8 x j1);
-  HOST COST (the issue's "host's own cost per trial", target < 5 % of a stock trial):
-    the CPU time (user + system, the batch process and every process it started) of
-    batch -j1 minus that of the loop, per trial, as a percentage of the loop's CPU time
-    per trial (a stock trial). It is what the batch adds over running the trials by hand:
-    checking every trial, fingerprints, spawning, reading run.json, batch.json and
-    summary.csv. CPU time, because on a shared machine wall time moves by 20 % between
-    repetitions. The check alone (batch --emit-slurm, which checks and runs nothing) is
-    printed too, the batch process's own CPU time alone (perf stat --no-inherit, its
-    trials not counted: what the batch computes, free of the trials' run-to-run
-    variation), and the wall-time difference (j1 wall - loop wall) / N for reference;
-  the run process's fixed cost = trial process wall - sum of its stages' duration_s
-    (run.json): process start, plugin scan, validation, fingerprint, fsyncs, run.json;
-    paid by every `kinelab run`, batch or not, so not part of the host cost above.
+  HOST COST (the issue's "host's own cost per trial", target < 5 % of a stock trial): the
+    CPU time (user + system) of the batch process alone, its workers not counted
+    (perf stat --no-inherit over a batch -j1), per trial, as a percentage of a stock
+    trial's CPU time (a `kinelab run` process of the loop, all of it). It is what the
+    batch computes beyond the trials: checking every trial up front, fingerprints,
+    starting workers, sending requests, reading each run.json, batch.json, summary.csv;
+    CPU time, because on a shared machine wall time moves by 20 % between repetitions.
+    Beside it: the check alone (batch --emit-slurm, which checks and runs nothing); and
+    batch -j1 minus the loop in CPU time over every process, per trial: what the batch,
+    workers included, adds to (or, negative, saves over) running the same trials as
+    plain `kinelab run` processes; and the same in wall time ((j1 - loop) / N);
+  fixed cost per trial outside its stages (wall time - the sum of its stages'
+    duration_s in run.json): for a plain `kinelab run` process of the loop (process
+    start, plugin scan, library loads, validation, fingerprint, fsyncs, run.json), and
+    for a trial of batch -j1 in its worker (the request, validation, fingerprint, fsyncs,
+    run.json, the reply; the worker's start and scan are shared by its trials).
 Usage: batch_bench.py --kinelab KINELAB [--trials N] [--repeat R]
 """
 import argparse
@@ -140,10 +146,11 @@ def main():
         med = {k: statistics.median(x[0] for x in v) for k, v in res.items()}
         trial_wall = statistics.median(statistics.mean(x[1]) for x in res["loop"])
         stage_sum = statistics.median(statistics.mean(x[2]) for x in res["loop"])
-        proc_host = statistics.median(statistics.mean(w - s for w, s in zip(x[1], x[2])) for x in res["j1"])
-        batch_own = (med["j1"] - med["loop"]) / n
+        run_fixed = statistics.median(statistics.mean(w - s for w, s in zip(x[1], x[2])) for x in res["loop"])
+        worker_fixed = statistics.median(statistics.mean(w - s for w, s in zip(x[1], x[2])) for x in res["j1"])
+        wall_diff = (med["j1"] - med["loop"]) / n
         cpu = {k: statistics.median(x[3] for x in v) / n for k, v in res.items()}
-        host = cpu["j1"] - cpu["loop"]
+        diff = cpu["j1"] - cpu["loop"]
         load = " ".join(open("/proc/loadavg").read().split()[:3])
         print(f"\n{n} trials, median of {a.repeat} repetitions; load average {load} at the end")
         print(f"  stock trial (one `kinelab run` process): {trial_wall * 1000:.1f} ms wall (stages {stage_sum * 1000:.1f} ms),"
@@ -152,19 +159,26 @@ def main():
         print(f"  batch --jobs 1      : {n / med['j1']:.2f} trials/s")
         print(f"  batch --jobs 2      : {n / med['j2']:.2f} trials/s")
         print(f"  ratio 2 jobs / 1 job: {med['j1'] / med['j2']:.2f} (target >= 1.8)")
-        print(f"  HOST COST (CPU)     : {host * 1000:.2f} ms per trial = {100 * host / cpu['loop']:.1f} % of a stock trial's"
-              f" CPU time (target < 5 %): batch -j1 {cpu['j1'] * 1000:.1f} ms - loop {cpu['loop'] * 1000:.1f} ms CPU per trial")
-        print(f"    of which checking : {statistics.median(checks) * 1000:.2f} ms CPU per trial (batch --emit-slurm; includes"
-              " the one process start and plugin scan spread over the trials)")
         if owns:
             own = statistics.median(owns)
-            print(f"    batch process     : {own * 1000:.2f} ms CPU per trial = {100 * own / cpu['loop']:.1f} % of a stock"
-                  " trial's CPU time: the batch process alone, its trials not counted (perf stat --no-inherit)")
-        print(f"  host cost (wall)    : {batch_own * 1000:.1f} ms per trial = {100 * batch_own / trial_wall:.1f} % of a stock"
+            print(f"  HOST COST (CPU)     : {own * 1000:.2f} ms per trial = {100 * own / cpu['loop']:.1f} % of a stock"
+                  " trial's CPU time (target < 5 %): the batch process alone, its workers not counted"
+                  " (perf stat --no-inherit, batch -j1)")
+        else:
+            print("  HOST COST (CPU)     : not measured (no perf; the batch process alone needs perf stat --no-inherit)")
+        print(f"    of which checking : {statistics.median(checks) * 1000:.2f} ms CPU per trial (batch --emit-slurm; includes"
+              " the one process start and plugin scan spread over the trials)")
+        print(f"  batch -j1 - loop    : {diff * 1000:+.2f} ms CPU per trial = {100 * diff / cpu['loop']:+.1f} % of a stock"
+              f" trial (every process: batch -j1 {cpu['j1'] * 1000:.1f} ms - loop {cpu['loop'] * 1000:.1f} ms per trial;"
+              " negative: the batch with its workers uses less than plain `kinelab run` processes)")
+        print(f"  same in wall time   : {wall_diff * 1000:+.1f} ms per trial = {100 * wall_diff / trial_wall:+.1f} % of a stock"
               " trial's wall time ((j1 - loop) / N; noisy on a shared machine)")
-        print(f"  run process fixed   : {proc_host * 1000:.1f} ms wall per trial = {100 * proc_host / trial_wall:.1f} % of a"
-              " stock trial (process wall - its stages: start, plugin scan, validation, fingerprint, fsyncs, run.json;"
-              " paid by plain `kinelab run` too)")
+        print(f"  run process fixed   : {run_fixed * 1000:.1f} ms wall per trial = {100 * run_fixed / trial_wall:.1f} % of a"
+              " stock trial (a plain `kinelab run` process of the loop - its stages: process start, plugin scan, library"
+              " loads, validation, fingerprint, fsyncs, run.json)")
+        print(f"  batch trial fixed   : {worker_fixed * 1000:.1f} ms wall per trial = {100 * worker_fixed / trial_wall:.1f} % of"
+              " a stock trial (a batch -j1 trial in its worker, request to reply - its stages: validation, fingerprint,"
+              " fsyncs, run.json; the worker's start and plugin scan are shared by its trials)")
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
     return 0

@@ -32,6 +32,7 @@
 #include "kinelab/host/suggest.hpp"
 #include "kinelab/host/trial_process.hpp"
 #include "kinelab/host/trials_table.hpp"
+#include "kinelab/host/worker_pool.hpp"
 
 namespace kinelab::host {
 namespace {
@@ -169,19 +170,29 @@ extern "C" void on_batch_signal(int, siginfo_t* info, void*) {
   if (info && info->si_code == SI_USER) g_forward = 1;
 }
 
-extern "C" void on_progress_tick(int) {}  // only interrupts waitpid, to redraw the progress line
+extern "C" void on_worker_ended(int) {}  // only interrupts the wait (ppoll): a worker ended
 
-void install_batch_signals() {
-  struct sigaction tick {};
-  tick.sa_handler = on_progress_tick;
-  sigemptyset(&tick.sa_mask);
-  sigaction(SIGALRM, &tick, nullptr);
+/// Installs the handlers and blocks SIGINT, SIGTERM and SIGCHLD outside the pool's wait
+/// (ppoll unblocks them), so a request that arrives between two checks is not missed.
+/// Returns the mask to wait with.
+sigset_t install_batch_signals() {
+  struct sigaction ended {};
+  ended.sa_handler = on_worker_ended;
+  sigemptyset(&ended.sa_mask);
+  ended.sa_flags = SA_NOCLDSTOP;
+  sigaction(SIGCHLD, &ended, nullptr);
   struct sigaction action {};
   action.sa_sigaction = on_batch_signal;
   sigemptyset(&action.sa_mask);
-  action.sa_flags = SA_SIGINFO;  // no SA_RESTART: waitpid returns EINTR, the loop sees the request
+  action.sa_flags = SA_SIGINFO;
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
+  sigset_t block, wait_mask;
+  sigemptyset(&block);
+  for (int sig : {SIGINT, SIGTERM, SIGCHLD}) sigaddset(&block, sig);
+  sigprocmask(SIG_BLOCK, &block, &wait_mask);
+  for (int sig : {SIGINT, SIGTERM, SIGCHLD}) sigdelset(&wait_mask, sig);
+  return wait_mask;
 }
 
 // ---- checking every trial ----------------------------------------------------------------
@@ -321,63 +332,74 @@ class BatchRun {
                 << ", " << reused_ << " unchanged and complete, " << pending.size() << " to run, " << a_.jobs
                 << " at a time\n";
     write_records(false);
-    install_batch_signals();
+    const sigset_t wait_mask = install_batch_signals();
     // The running program's own file, even when a rebuild replaced build/bin/kinelab since
     // the batch started: every trial runs the same host as the batch that checked it.
-    const std::filesystem::path exe = "/proc/self/exe";
+    WorkerPool workers("/proc/self/exe", static_cast<std::size_t>(a_.jobs));
+    pool_ = &workers;
     const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
     const unsigned threads = std::max(1u, cores / static_cast<unsigned>(a_.jobs));
-    std::map<pid_t, Running> running;
+    std::map<pid_t, Running> running;  // by the worker that runs the trial
     std::size_t next = 0;
     bool forwarded = false;
     int stops_seen = 0;
     last_write_ = std::chrono::steady_clock::now();
     run_start_ = std::chrono::steady_clock::now();
     while (true) {
-      while (!g_stops && running.size() < static_cast<std::size_t>(a_.jobs) && next < pending.size()) {
-        const std::size_t i = pending[next++];
+      while (!g_stops && next < pending.size()) {
+        const std::size_t i = pending[next];
         const auto& t = b_.trials[i];
-        std::vector<std::string> args{"kinelab", "run", b_.config.string(), "--out", (out_ / t.trial.name).string(),
-                                      "--quiet", "--threads", std::to_string(threads)};
+        TrialRequest request;
+        request.log_file = out_ / ".batch" / "logs" / (t.trial.name + ".log");
+        request.args = {"run", b_.config.string(), "--out", (out_ / t.trial.name).string(), "--quiet", "--threads",
+                        std::to_string(threads)};
+        auto& args = request.args;
         for (const auto& [k, v] : t.trial.variables.values) args.insert(args.end(), {"--var", k + "=" + v});
         for (const auto& s : a_.sets) args.insert(args.end(), {"--set", s});
         for (const auto& p : a_.plugin_paths)
           args.insert(args.end(), {"--plugin-path", std::filesystem::absolute(p).string()});
-        record_.trials[i].status = "running";
+        pid_t worker = 0;
         try {
-          running[spawn_trial(exe, args, out_ / ".batch" / "logs" / (t.trial.name + ".log"))] = {i, std::chrono::steady_clock::now()};
+          worker = workers.start_trial(request);
         } catch (const std::exception& e) {
+          ++next;
           record_.trials[i].status = "failed";
           record_.trials[i].error = e.what();
           ++failed_;
+          continue;
         }
+        if (!worker) break;  // every worker busy
+        ++next;
+        record_.trials[i].status = "running";
+        running[worker] = {i, std::chrono::steady_clock::now()};
       }
+      if (g_stops) workers.close_idle();  // nothing more to hand out: idle workers end
       if (running.empty()) break;
       show_progress(running.size());
-      int status = 0;
-      if (terminal_) ::alarm(1);  // redraw at least every second (rate, time left)
-      const pid_t pid = ::waitpid(-1, &status, 0);
-      if (terminal_) ::alarm(0);
-      if (pid < 0) {
-        if (errno != EINTR) break;
-        if (g_stops != stops_seen) {
-          stops_seen = g_stops;
-          // A kill(1) of the batch reaches no trial: pass it on. A second request ends them now.
-          if ((g_forward && !forwarded) || stops_seen > 1) {
-            for (const auto& [p, r] : running) ::kill(p, SIGTERM);
-            forwarded = true;
-          }
-          if (!a_.quiet) clear_line(), std::cerr << "batch: stopping; waiting for " << running.size() << " running trials\n";
+      // On a terminal: redraw at least every second (rate, time left).
+      const auto ended = workers.wait(terminal_ ? 1000 : -1, wait_mask);
+      if (g_stops != stops_seen) {
+        stops_seen = g_stops;
+        // A kill(1) of the batch reaches no trial: pass it on. A second request ends them now.
+        if ((g_forward && !forwarded) || stops_seen > 1) {
+          workers.signal_busy(SIGTERM);
+          forwarded = true;
         }
-        continue;
+        if (!a_.quiet) clear_line(), std::cerr << "batch: stopping; waiting for " << running.size() << " running trials\n";
       }
-      const auto it = running.find(pid);
-      if (it == running.end()) continue;
-      finish_trial(it->second, status);
-      running.erase(it);
+      for (const auto& e : ended) {
+        const auto it = running.find(e.worker);
+        if (it == running.end()) continue;
+        finish_trial(it->second, e.status, e.worker);
+        running.erase(it);
+      }
       const auto now = std::chrono::steady_clock::now();
-      if (now - last_write_ > std::chrono::seconds(1)) write_records(false);
+      if (!ended.empty() && now - last_write_ > std::chrono::seconds(1)) write_records(false);
     }
+    workers.finish();
+    pool_ = nullptr;
+    record_.workers_started = workers.started();
+    sigprocmask(SIG_SETMASK, &wait_mask, nullptr);
     const bool interrupted = g_stops > 0;
     for (std::size_t k = next; k < pending.size(); ++k) record_.trials[pending[k]].status = "not_run";
     bool all_ok = true;
@@ -396,8 +418,9 @@ class BatchRun {
   }
 
  private:
-  void finish_trial(const Running& r, int status) {
+  void finish_trial(const Running& r, int status, pid_t worker) {
     auto& o = record_.trials[r.index];
+    o.worker = worker;
     const std::string name = b_.trials[r.index].trial.name;
     o.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - r.start).count();
     o.exit = describe_wait_status(status);
@@ -454,6 +477,7 @@ class BatchRun {
   }
 
   void write_records(bool with_summary) {
+    if (pool_) record_.workers_started = pool_->started();
     write_file_atomically(records_ / "batch.json", batch_json(record_));
     if (with_summary) write_file_atomically(records_ / "summary.csv", summary_csv(record_.trials, b_.summary_names, out_));
     last_write_ = std::chrono::steady_clock::now();
@@ -463,6 +487,7 @@ class BatchRun {
   CheckedBatch b_;
   std::filesystem::path out_, records_;
   BatchRecord record_;
+  const WorkerPool* pool_ = nullptr;  // while trials run
   bool terminal_ = false, line_shown_ = false;
   std::size_t done_ = 0, failed_ = 0, reused_ = 0;
   std::chrono::steady_clock::time_point last_write_, run_start_;
@@ -493,6 +518,7 @@ int merge_shards(const BatchArgs& a, const std::vector<Trial>& trials, const std
     if (merged.started_utc.empty() || r.started_utc < merged.started_utc) merged.started_utc = r.started_utc;
     merged.duration_s = std::max(merged.duration_s, r.duration_s);
     merged.jobs += r.jobs;
+    merged.workers_started += r.workers_started;
     for (const auto& t : r.trials) {
       auto it = found.find(t.trial);
       if (it == found.end() || (it->second.status != "ok" && t.status == "ok")) found[t.trial] = t;

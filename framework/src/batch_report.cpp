@@ -50,6 +50,8 @@ std::string batch_json(const BatchRecord& r) {
   }
   j.key("jobs");
   j.value(r.jobs);
+  j.key("workers_started");
+  j.value(static_cast<std::int64_t>(r.workers_started));
   j.key("duration_s");
   j.value(r.duration_s);
   std::map<std::string, int> counts{{"ok", 0}, {"reused", 0}, {"failed", 0}, {"interrupted", 0}, {"not_run", 0}};
@@ -92,6 +94,10 @@ std::string batch_json(const BatchRecord& r) {
       j.key("fingerprint");
       j.value(t.fingerprint);
     }
+    if (t.worker) {
+      j.key("worker");
+      j.value(static_cast<std::int64_t>(t.worker));
+    }
     j.end_object();
   }
   j.end_array();
@@ -107,6 +113,7 @@ BatchRecord read_batch_json(const std::filesystem::path& file) {
   r.shard = text_of(root.find("shard"));
   r.trials_file = text_of(root.find("trials_file"));
   r.duration_s = number_of(root.find("duration_s"));
+  r.workers_started = static_cast<std::size_t>(number_of(root.find("workers_started")));
   if (const Value* c = root.find("config")) {
     r.config_file = text_of(c->find("file"));
     r.config_sha256 = text_of(c->find("sha256"));
@@ -123,6 +130,7 @@ BatchRecord read_batch_json(const std::filesystem::path& file) {
       o.exit = text_of(t.find("exit"));
       o.error = text_of(t.find("error"));
       o.fingerprint = text_of(t.find("fingerprint"));
+      o.worker = static_cast<long>(number_of(t.find("worker")));
       r.trials.push_back(o);
     }
   return r;

@@ -34,6 +34,7 @@
 #include "kinelab/host/stop_signal.hpp"
 #include "kinelab/host/suggest.hpp"
 #include "kinelab/host/trial_process.hpp"
+#include "kinelab/host/trial_worker.hpp"
 
 namespace kinelab::host {
 namespace {
@@ -260,10 +261,17 @@ RunLoggers make_loggers(const Args& a, std::ostringstream& log_text) {
   return l;
 }
 
+// A folder the registry has scanned already (a trial worker's earlier trial) is not scanned
+// again: its libraries are known, and loaded ones stay loaded. A fresh registry scans all.
 void scan_all(PluginRegistry& registry, const Args& a, const std::vector<std::filesystem::path>& config_paths) {
-  for (const auto& sp : PluginRegistry::default_search_paths()) registry.scan(sp);
-  for (const auto& p : config_paths) registry.scan({p, SearchOrigin::config});
-  for (const auto& p : a.plugin_paths) registry.scan({std::filesystem::absolute(p), SearchOrigin::command_line});
+  auto scan = [&](const SearchPath& sp) {
+    for (const auto& done : registry.searched())
+      if (done.dir == sp.dir && done.origin == sp.origin) return;
+    registry.scan(sp);
+  };
+  for (const auto& sp : PluginRegistry::default_search_paths()) scan(sp);
+  for (const auto& p : config_paths) scan({p, SearchOrigin::config});
+  for (const auto& p : a.plugin_paths) scan({std::filesystem::absolute(p), SearchOrigin::command_line});
 }
 
 void print_diagnostics(const ConfigError& e) {
@@ -323,8 +331,10 @@ int cmd_validate(const Args& a) {
   return kExitOk;
 }
 
-int cmd_run(const Args& a) {
-  PluginRegistry registry;
+/// `kinelab run`, with the plugins of `registry` (fresh for the command, kept across the
+/// trials of a batch worker). Everything else is made anew for each run: loggers and the
+/// run.log text, the output folder, progress reporters, the fingerprint's hash cache.
+int cmd_run(const Args& a, PluginRegistry& registry) {
   std::ostringstream log_text;
   const RunLoggers loggers = make_loggers(a, log_text);
   const auto& log = loggers.log;
@@ -480,17 +490,49 @@ int cmd_describe(const Args& a) {
   return kExitOk;
 }
 
+// Usage, config and other errors as the CLI reports them.
+template <class Command>
+int with_cli_errors(Command command) {
+  try {
+    return command();
+  } catch (const UsageError& e) {
+    std::cerr << "kinelab: error: " << e.what() << "\n";
+    return kExitUsage;
+  } catch (const ConfigError& e) {
+    print_diagnostics(e);
+    return kExitUsage;
+  } catch (const std::exception& e) {
+    std::cerr << "kinelab: error: " << e.what() << "\n";
+    return kExitStageFailed;
+  }
+}
+
 }  // namespace
 
+int run_cli_command(const std::vector<std::string>& args, PluginRegistry& registry) {
+  return with_cli_errors([&]() -> int {
+    std::vector<std::string> text{"kinelab"};
+    text.insert(text.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (auto& t : text) argv.push_back(t.data());
+    argv.push_back(nullptr);
+    const Args a = parse_args(static_cast<int>(text.size()), argv.data());
+    if (a.command != "run" || a.help) throw UsageError("a trial worker runs 'run' commands only");
+    refuse_foreign_options(a);
+    return cmd_run(a, registry);
+  });
+}
+
 int run_cli(int argc, char** argv) {
-  Args a;
-  try {
+  return with_cli_errors([&]() -> int {
     if (argc > 1 && std::string(argv[1]) == "batch") return run_batch_command(argc - 1, argv + 1);
+    // Hidden: the long-lived process that runs a batch's trials (trial_worker.hpp).
+    if (argc > 1 && std::string(argv[1]) == "trial-worker") return run_trial_worker(argc - 1, argv + 1);
     // A command that is not built in may be a tool of its own beside the program.
     if (argc > 1 && std::find(kCommands.begin(), kCommands.end(), std::string(argv[1])) == kCommands.end() &&
         std::string(argv[1]) != "help")
       if (const auto program = external_command(argv[1])) return exec_external_command(*program, argc, argv);
-    a = parse_args(argc, argv);
+    const Args a = parse_args(argc, argv);
     if (a.command == "--version") {
       std::cout << "kinelab " << host_version() << " (" << describe_abi(current_abi_record()) << ")\n";
       return kExitOk;
@@ -512,22 +554,16 @@ int run_cli(int argc, char** argv) {
       return kExitOk;
     }
     refuse_foreign_options(a);
-    if (a.command == "run") return cmd_run(a);
+    if (a.command == "run") {
+      PluginRegistry registry;
+      return cmd_run(a, registry);
+    }
     if (a.command == "validate") return cmd_validate(a);
     if (a.command == "plugins") return cmd_plugins(a);
     if (a.command == "describe") return cmd_describe(a);
     throw UsageError("unknown command '" + a.command + "'" + did_you_mean(a.command, kCommands) +
                      "; see 'kinelab --help'");
-  } catch (const UsageError& e) {
-    std::cerr << "kinelab: error: " << e.what() << "\n";
-    return kExitUsage;
-  } catch (const ConfigError& e) {
-    print_diagnostics(e);
-    return kExitUsage;
-  } catch (const std::exception& e) {
-    std::cerr << "kinelab: error: " << e.what() << "\n";
-    return kExitStageFailed;
-  }
+  });
 }
 
 }  // namespace kinelab::host

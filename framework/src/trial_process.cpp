@@ -18,8 +18,7 @@ namespace kinelab::host {
 
 std::filesystem::path own_executable() { return std::filesystem::read_symlink("/proc/self/exe"); }
 
-pid_t spawn_trial(const std::filesystem::path& exe, const std::vector<std::string>& args,
-                  const std::filesystem::path& log_file) {
+pid_t spawn_worker(const std::filesystem::path& exe, const std::vector<std::string>& args, int channel) {
   std::vector<std::string> env_text;
   for (char** e = environ; *e; ++e)
     if (std::strncmp(*e, "KINELAB_BATCH_PARENT=", 21) != 0) env_text.emplace_back(*e);
@@ -32,9 +31,10 @@ pid_t spawn_trial(const std::filesystem::path& exe, const std::vector<std::strin
   argv.push_back(nullptr);
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log_file.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+  // dup2 clears close-on-exec on the copy: the worker gets its end of the socket as stdin,
+  // and no other worker inherits it (the batch opens every socket close-on-exec).
+  posix_spawn_file_actions_adddup2(&actions, channel, STDIN_FILENO);
+  posix_spawn_file_actions_adddup2(&actions, STDERR_FILENO, STDOUT_FILENO);
   // The child starts with default signal handling whatever the batch installed.
   posix_spawnattr_t attr;
   posix_spawnattr_init(&attr);
@@ -42,6 +42,7 @@ pid_t spawn_trial(const std::filesystem::path& exe, const std::vector<std::strin
   sigemptyset(&defaults);
   sigaddset(&defaults, SIGINT);
   sigaddset(&defaults, SIGTERM);
+  sigaddset(&defaults, SIGPIPE);
   posix_spawnattr_setsigdefault(&attr, &defaults);
   sigset_t none;
   sigemptyset(&none);

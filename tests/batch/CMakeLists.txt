@@ -23,3 +23,12 @@ add_test(NAME batch_crash_isolation
                  ${CMAKE_CURRENT_BINARY_DIR}/fixtures
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(batch_crash_isolation PROPERTIES TIMEOUT 120 LABELS "batch")
+
+# Trials run in long-lived trial workers: several trials per worker, a fresh worker after a
+# crash, no state carried from one trial into the next, run.json equal to `kinelab run`'s,
+# a worker replaced after 100 trials. A few seconds.
+add_test(NAME batch_trial_workers
+         COMMAND ${KINELAB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/worker_test.py $<TARGET_FILE:kinelab>
+                 ${CMAKE_CURRENT_BINARY_DIR}/fixtures
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(batch_trial_workers PROPERTIES TIMEOUT 180 LABELS "batch")

@@ -1,5 +1,6 @@
 // Unit tests of the parts of `kinelab batch` that need no process: config variables,
-// the trials table, shards, summary reductions and the Slurm script.
+// the trials table, shards, summary reductions, the Slurm script and the trial worker's
+// request lines.
 #include <stdexcept>
 #include <gtest/gtest.h>
 
@@ -17,6 +18,7 @@
 #include "kinelab/host/run_summary.hpp"
 #include "kinelab/host/slurm_script.hpp"
 #include "kinelab/host/trials_table.hpp"
+#include "kinelab/host/trial_worker.hpp"
 #include "kinelab/host/yaml_value.hpp"
 
 namespace kh = kinelab::host;
@@ -334,4 +336,23 @@ TEST(SlurmScript, RefusesALineBreakInAnSbatchValue) {
   o.partition = "short";
   o.mem = "4G\r";
   EXPECT_THROW((void)kh::slurm_script(o), std::invalid_argument);
+}
+
+TEST(TrialRequest, RoundTripsAnyArgumentOnOneLine) {
+  // A CSV cell may hold tabs, line feeds and backslashes; the request stays one line.
+  const kh::TrialRequest r{"/out/.batch/logs/t 1.log",
+                           {"run", "c.yaml", "--var", "note=a\tb\nc\\d", "--var", "empty=", "--set", "x.y=\\t"}};
+  const std::string line = kh::encode_trial_request(r);
+  ASSERT_EQ(line.back(), '\n');
+  EXPECT_EQ(line.find('\n'), line.size() - 1);
+  const auto back = kh::decode_trial_request(line.substr(0, line.size() - 1));
+  EXPECT_EQ(back.log_file, r.log_file);
+  EXPECT_EQ(back.args, r.args);
+}
+
+TEST(TrialRequest, RefusesWhatNoBatchWrites) {
+  EXPECT_THROW(kh::decode_trial_request(""), std::invalid_argument);             // no log file
+  EXPECT_THROW(kh::decode_trial_request("/log"), std::invalid_argument);         // no arguments
+  EXPECT_THROW(kh::decode_trial_request("/log\trun\\"), std::invalid_argument);  // lone backslash
+  EXPECT_THROW(kh::decode_trial_request("/log\tr\\x"), std::invalid_argument);   // unknown escape
 }

@@ -16,12 +16,13 @@ struct TrialOutcome {
   std::string trial;
   std::string status = "not_run";  ///< ok, failed, interrupted, not_run, running
   bool reused = false;             ///< ok from an earlier run (unchanged inputs, complete outputs)
-  double wall_s = 0.0;             ///< the trial process's wall-clock time (0 when reused or not run)
+  double wall_s = 0.0;             ///< the trial's wall-clock time in its worker, from request to reply (0 when reused or not run)
   double run_s = 0.0;              ///< run.json duration_s: the pipeline, all stages
   double stages_s = 0.0;           ///< the sum of the stages' duration_s
   std::string exit;                ///< "exit 0", "killed by SIGSEGV", empty when not run
   std::string error;               ///< when not ok
   std::string fingerprint;         ///< run.json's
+  long worker = 0;                 ///< the pid of the trial worker that ran it (0 when reused or not run)
 };
 
 /// What a batch run (or a merge) records in batch.json.
@@ -31,6 +32,7 @@ struct BatchRecord {
   std::string status = "running";  ///< running, ok (every trial ok), failed (some trial not ok), interrupted
   std::string shard;               ///< "K/N", empty for the whole table
   int jobs = 0;
+  std::size_t workers_started = 0;  ///< trial worker processes started (a crash or a recycle starts one more)
   double duration_s = 0.0;
   std::vector<TrialOutcome> trials;  ///< in the order of the trials table
 };
