@@ -14,7 +14,8 @@ Figures (medians over the repetitions):
   HOST COST (the issue's "host's own cost per trial", target < 5 % of a stock trial): the
     CPU time (user + system) of the batch process alone, its workers not counted
     (perf stat --no-inherit over a batch -j1), per trial, as a percentage of a stock
-    trial's CPU time (a `kinelab run` process of the loop, all of it). It is what the
+    trial's CPU time (a `kinelab run` process of the loop, all of it), and of the CPU time
+    of batch -j1 per trial, workers included (a trial's cost in a batch). It is what the
     batch computes beyond the trials: checking every trial up front, fingerprints,
     starting workers, sending requests, reading each run.json, batch.json, summary.csv;
     CPU time, because on a shared machine wall time moves by 20 % between repetitions.
@@ -163,7 +164,8 @@ def main():
             own = statistics.median(owns)
             print(f"  HOST COST (CPU)     : {own * 1000:.2f} ms per trial = {100 * own / cpu['loop']:.1f} % of a stock"
                   " trial's CPU time (target < 5 %): the batch process alone, its workers not counted"
-                  " (perf stat --no-inherit, batch -j1)")
+                  f" (perf stat --no-inherit, batch -j1); {100 * own / cpu['j1']:.1f} % of batch -j1's CPU time per"
+                  f" trial, workers included ({cpu['j1'] * 1000:.1f} ms)")
         else:
             print("  HOST COST (CPU)     : not measured (no perf; the batch process alone needs perf stat --no-inherit)")
         print(f"    of which checking : {statistics.median(checks) * 1000:.2f} ms CPU per trial (batch --emit-slurm; includes"

@@ -47,10 +47,13 @@ config (${trial.NAME:-DEFAULT} when the cell is empty or the column absent).
 Every trial is checked before any runs; a problem in any is printed as
 FILE:LINE:COLUMN: error: MESSAGE [trials ...] and nothing runs (exit 2).
 
-Each trial runs as its own 'kinelab run' process, --jobs at a time; one that fails
-or crashes does not stop the others. DIR/batch.json lists every trial's status,
-time and error; DIR/summary.csv has one row per trial with the values the
-config's summary: block declares. A rerun reuses a trial whose run.json says ok,
+Trials run --jobs at a time in trial workers: one process per job (the kinelab
+program itself) that checks and runs trial after trial exactly as 'kinelab run'
+does, its plugins scanned and loaded once; a worker is replaced after 100 trials.
+A trial that fails does not stop the others; one whose plugin crashes takes its
+worker down only, and a fresh worker runs the rest. DIR/batch.json lists every
+trial's status, time and error; DIR/summary.csv has one row per trial with the
+values the config's summary: block declares. A rerun reuses a trial whose run.json says ok,
 whose files are intact and whose config, variables, parameters, plugin
 libraries and input files are unchanged (SHA-256); --force runs every trial again.
 Ctrl-C (or SIGTERM) stops the running trials cleanly and records "interrupted";

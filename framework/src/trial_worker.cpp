@@ -115,6 +115,10 @@ int run_trial_worker(int argc, char**) {
     std::cerr << "kinelab: error: 'trial-worker' is started by 'kinelab batch' and takes no arguments\n";
     return kExitUsage;
   }
+  if (::isatty(STDIN_FILENO)) {
+    std::cerr << "kinelab: error: 'trial-worker' is started by 'kinelab batch', which sends it trials; use 'kinelab batch'\n";
+    return kExitUsage;
+  }
   // The socket moves off standard input (close-on-exec: no program a stage starts holds it,
   // so the batch sees this process end); stdin becomes /dev/null, as a trial process had.
   const int channel = ::fcntl(STDIN_FILENO, F_DUPFD_CLOEXEC, 3);
