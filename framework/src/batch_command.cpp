@@ -348,7 +348,8 @@ class BatchRun {
     int stops_seen = 0;
     last_write_ = std::chrono::steady_clock::now();
     run_start_ = std::chrono::steady_clock::now();
-    while (true) {
+    // Hands trials to idle workers (starting workers up to --jobs) until none is idle.
+    auto dispatch = [&] {
       while (!g_stops && next < pending.size()) {
         const std::size_t i = pending[next];
         const auto& t = b_.trials[i];
@@ -376,6 +377,9 @@ class BatchRun {
         record_.trials[i].status = "running";
         running[worker] = {i, std::chrono::steady_clock::now()};
       }
+    };
+    while (true) {
+      dispatch();
       if (g_stops) workers.close_idle();  // nothing more to hand out: idle workers end
       if (running.empty()) break;
       show_progress(running.size());
@@ -390,12 +394,18 @@ class BatchRun {
         }
         if (!a_.quiet) clear_line(), std::cerr << "batch: stopping; waiting for " << running.size() << " running trials\n";
       }
+      // The idle workers get their next trial first, then the ended trials are recorded
+      // (run.json read back): a worker does not wait for the batch's bookkeeping.
+      const auto end = std::chrono::steady_clock::now();
+      std::vector<std::pair<Running, WorkerPool::Ended>> finished;
       for (const auto& e : ended) {
         const auto it = running.find(e.worker);
         if (it == running.end()) continue;
-        finish_trial(it->second, e.status, e.worker);
+        finished.push_back({it->second, e});
         running.erase(it);
       }
+      dispatch();
+      for (const auto& [r, e] : finished) finish_trial(r, e.status, e.worker, end);
       const auto now = std::chrono::steady_clock::now();
       if (!ended.empty() && now - last_write_ > std::chrono::seconds(1)) write_records(false);
     }
@@ -421,11 +431,11 @@ class BatchRun {
   }
 
  private:
-  void finish_trial(const Running& r, int status, pid_t worker) {
+  void finish_trial(const Running& r, int status, pid_t worker, std::chrono::steady_clock::time_point end) {
     auto& o = record_.trials[r.index];
     o.worker = worker;
     const std::string name = b_.trials[r.index].trial.name;
-    o.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - r.start).count();
+    o.wall_s = std::chrono::duration<double>(end - r.start).count();
     o.exit = describe_wait_status(status);
     const auto facts = read_run_json(out_ / name / "run.json", false);
     if (facts) {
