@@ -294,8 +294,9 @@ struct Running {
 
 class BatchRun {
  public:
-  BatchRun(const BatchArgs& a, CheckedBatch batch, std::filesystem::path out_dir, std::filesystem::path record_dir)
-      : a_(a), b_(std::move(batch)), out_(std::move(out_dir)), records_(std::move(record_dir)) {
+  BatchRun(const BatchArgs& a, CheckedBatch batch, std::filesystem::path out_dir, std::filesystem::path record_dir,
+           WorkerPool& workers)
+      : a_(a), b_(std::move(batch)), out_(std::move(out_dir)), records_(std::move(record_dir)), workers_(workers) {
     record_.config_file = b_.config.string();
     record_.config_sha256 = b_.config_sha256;
     record_.trials_file = std::filesystem::absolute(a.trials).lexically_normal().string();
@@ -336,9 +337,7 @@ class BatchRun {
                 << " at a time\n";
     write_records(false);
     const sigset_t wait_mask = install_batch_signals();
-    // The running program's own file, even when a rebuild replaced build/bin/kinelab since
-    // the batch started: every trial runs the same host as the batch that checked it.
-    WorkerPool workers("/proc/self/exe", static_cast<std::size_t>(a_.jobs));
+    WorkerPool& workers = workers_;
     pool_ = &workers;
     const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
     const unsigned threads = std::max(1u, cores / static_cast<unsigned>(a_.jobs));
@@ -500,6 +499,7 @@ class BatchRun {
   CheckedBatch b_;
   std::filesystem::path out_, records_;
   BatchRecord record_;
+  WorkerPool& workers_;
   const WorkerPool* pool_ = nullptr;  // while trials run
   bool terminal_ = false, line_shown_ = false;
   std::size_t done_ = 0, failed_ = 0, reused_ = 0;
@@ -606,6 +606,14 @@ int run_batch_command(int argc, char** argv) {
     const std::filesystem::path out = std::filesystem::weakly_canonical(std::filesystem::absolute(a.out));
     if (a.merge) return merge_shards(a, all, out);
     const std::vector<Trial> trials = a.shard_n ? shard_of(all, a.shard_k, a.shard_n) : all;
+    BatchArgs run_args = a;
+    if (!run_args.jobs) run_args.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    // The running program's own file, even when a rebuild replaced build/bin/kinelab since
+    // the batch started: every trial runs the same host as the batch that checked it.
+    // The workers start (and scan the plugin bundle) while the batch checks the trials;
+    // when the check fails they are sent away unused.
+    WorkerPool workers("/proc/self/exe", static_cast<std::size_t>(run_args.jobs));
+    if (!a.emit_slurm) workers.prestart(trials.size());
     PluginRegistry registry;
     auto checked = check_trials(a, trials, registry);
     if (!checked) return kExitUsage;
@@ -613,10 +621,8 @@ int run_batch_command(int argc, char** argv) {
     if (trials.empty()) {
       std::cerr << "batch: shard " << a.shard_k << "/" << a.shard_n << " has no trials\n";
     }
-    BatchArgs run_args = a;
-    if (!run_args.jobs) run_args.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     const auto records = a.shard_n ? out / "shards" / (std::to_string(a.shard_k) + "-of-" + std::to_string(a.shard_n)) : out;
-    return BatchRun(run_args, std::move(*checked), out, records).run();
+    return BatchRun(run_args, std::move(*checked), out, records, workers).run();
   } catch (const BatchUsage& e) {
     std::cerr << "kinelab: error: " << e.what() << "\n";
     return kExitUsage;

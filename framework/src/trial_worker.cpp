@@ -132,7 +132,11 @@ int run_trial_worker(int argc, char**) {
   ::close(null);
   install_stop_handlers();  // a stop while idle is seen before the next trial, not a sudden end
   follow_batch_parent();
-  PluginRegistry registry;  // scanned by the first trial, kept (libraries loaded) for the rest
+  // Kept from trial to trial (libraries loaded). The default folders, which every run scans
+  // first, are scanned now, while the batch checks its trials; a trial scans the rest of
+  // its folders (config, --plugin-path) in its own order, as `kinelab run` does.
+  PluginRegistry registry;
+  for (const auto& sp : PluginRegistry::default_search_paths()) registry.scan(sp);
   LineReader in(channel);
   while (const auto line = in.next()) {
     if (stop_requested()) return kExitInterrupted;  // asked to stop while idle: no new trial

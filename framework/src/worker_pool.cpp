@@ -57,6 +57,14 @@ WorkerPool::Worker& WorkerPool::start_worker() {
   return workers_.back();
 }
 
+void WorkerPool::prestart(std::size_t count) {
+  try {
+    while (workers_.size() < std::min(count, size_)) start_worker();
+  } catch (const Error&) {
+    // start_trial tries again and reports why for the trial it could not run
+  }
+}
+
 pid_t WorkerPool::start_trial(const TrialRequest& request) {
   const std::string line = encode_trial_request(request);
   while (true) {

@@ -28,6 +28,10 @@ class WorkerPool {
   WorkerPool(const WorkerPool&) = delete;
   WorkerPool& operator=(const WorkerPool&) = delete;
 
+  /// Starts workers now, up to `size` and at most `count` in all (a batch starts them
+  /// while it checks its trials). A worker that cannot start is left to start_trial.
+  void prestart(std::size_t count);
+
   /// Hands `request` to an idle worker, starting one if none is idle and fewer than `size`
   /// live. Returns the worker's pid, 0 when every worker is busy; throws kinelab::Error
   /// when a worker cannot be started.
