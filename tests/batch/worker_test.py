@@ -9,7 +9,10 @@
      followed by an ok one gives the second a clean run.json, run.log and log file;
   4. a batch trial's run.json, run.log and log equal what `kinelab run` writes for the
      same trial into the same folder, timings apart;
-  5. a worker is replaced after 100 trials (101 trials, --jobs 1: two workers, 100 + 1).
+  5. a worker is replaced after 100 trials (101 trials, --jobs 1: two workers, 100 + 1);
+  6. SIGTERM to the batch alone (kill) is passed on to the busy workers: exit 130,
+     batch.json "interrupted", no trial left "running", no temporary file, no worker left;
+     the rerun finishes the rest and reuses what had finished.
 Usage: worker_test.py KINELAB FIXTURE_PLUGIN_DIR
 """
 import json
@@ -17,8 +20,10 @@ import os
 import re
 import shutil
 import subprocess
+import signal
 import sys
 import tempfile
+import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 CONFIG = os.path.join(HERE, "fixtures", "worker.yaml")
@@ -155,6 +160,39 @@ def main():
         first = {st[n]["worker"] for n in names[:100]}
         check(rec["workers_started"] == 2 and len(first) == 1 and st[names[100]]["worker"] not in first,
               f"one worker ran the first 100 trials, a fresh one the 101st (workers_started {rec['workers_started']})")
+
+        # 6. SIGTERM to the batch process alone, half-way
+        names = [f"s{i:03d}" for i in range(400)]
+        trials = os.path.join(tmp, "stop.csv")
+        with open(trials, "w") as f:
+            f.write("trial,crash,points\n" + "".join(f"{n},,\n" for n in names))
+        out = os.path.join(tmp, "stop")
+        cmd = [kinelab, "batch", CONFIG, "--trials", trials, "--out", out, "--jobs", "2", "--plugin-path", plugins]
+        proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+        deadline = time.time() + 60
+        while time.time() < deadline and not os.path.exists(os.path.join(out, names[20], "run.json")):
+            time.sleep(0.005)
+        proc.send_signal(signal.SIGTERM)
+        _, err = proc.communicate(timeout=60)
+        rec = json.loads(read(os.path.join(out, "batch.json")))
+        check(proc.returncode == 130 and rec["status"] == "interrupted", f"SIGTERM: exit 130, interrupted (got {proc.returncode})")
+        check(rec["counts"]["not_run"] > 0, f"trials not run are listed: {rec['counts']}")
+        states = {}
+        for n in names:
+            rj = os.path.join(out, n, "run.json")
+            if os.path.exists(rj):
+                states[n] = json.loads(read(rj))["status"]
+        check(set(states.values()) <= {"ok", "interrupted"}, f"no run.json left running: {sorted(set(states.values()))}")
+        temps = [f for d, _, fs in os.walk(out) for f in fs if ".tmp-" in f]
+        check(not temps, f"no temporary file left ({temps[:3]})")
+        pids = {t["worker"] for t in rec["trials"] if t.get("worker")}
+        check(pids and not any(alive(p) for p in pids), "no worker of the stopped batch runs on")
+        done = {n for n, s in states.items() if s == "ok"}
+        r = subprocess.run(cmd, capture_output=True, text=True)
+        rec = json.loads(read(os.path.join(out, "batch.json")))
+        reused = {t["trial"] for t in rec["trials"] if t["reused"]}
+        check(r.returncode == 0 and rec["counts"]["ok"] == 400 and done <= reused and len(reused) < 400,
+              f"the rerun finishes the rest, reusing the {len(done)} finished trials")
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
     print(f"{len(failures)} failures", flush=True)
