@@ -456,7 +456,7 @@ class BatchRun {
       o.error = facts && !facts->error.empty() && facts->status != "running" ? facts->error : "";
       if (o.error.empty()) {
         const std::string line = last_error_line(out_ / ".batch" / "logs" / (name + ".log"));
-        o.error = (o.exit.rfind("killed", 0) == 0 ? "the trial process was " : "the trial process ended with ") + o.exit +
+        o.error = (o.exit.rfind("killed", 0) == 0 ? "the trial worker was " : "the trial worker ended with ") + o.exit +
                   (line.empty() ? "" : ": " + line);
       }
       ++failed_;
