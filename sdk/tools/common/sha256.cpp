@@ -105,11 +105,16 @@ void compress_portable(std::uint32_t h_[8], const std::uint8_t* p, std::size_t c
 
 bool Sha256::hardware_available() {
 #ifdef KINELAB_SHA_X86
-  unsigned a = 0, b = 0, c = 0, d = 0;
-  if (!__get_cpuid(1, &a, &b, &c, &d)) return false;
-  const bool ssse3 = c & (1u << 9), sse41 = c & (1u << 19);
-  if (!__get_cpuid_count(7, 0, &a, &b, &c, &d)) return false;
-  return ssse3 && sse41 && (b & (1u << 29));  // CPUID.7.0:EBX.SHA
+  // Asked once: CPUID traps to the hypervisor on a virtual machine (1.3 % of a batch's CPU
+  // when every hasher asked it), and the answer cannot change while the process runs.
+  static const bool available = [] {
+    unsigned a = 0, b = 0, c = 0, d = 0;
+    if (!__get_cpuid(1, &a, &b, &c, &d)) return false;
+    const bool ssse3 = c & (1u << 9), sse41 = c & (1u << 19);
+    if (!__get_cpuid_count(7, 0, &a, &b, &c, &d)) return false;
+    return ssse3 && sse41 && (b & (1u << 29));  // CPUID.7.0:EBX.SHA
+  }();
+  return available;
 #else
   return false;
 #endif
