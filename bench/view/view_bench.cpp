@@ -1,37 +1,73 @@
 // Viewer benchmark (issue 13: "at least 60 frames per second with 50 landmarks"): a synthetic
-// trial of 50 landmarks joined by 49 links, 300 frames, drawn frame after frame offscreen at
-// 800 x 600 into memory:
-//   - kinelab: the viewer's own pane (StickPane, QPainter through kinelab::render::Viewport:
-//     eq. 3, zoom, Cohen–Sutherland clipping), rendered into a QImage;
-//   - peer: VTK drawing the same 49 lines as polydata in an offscreen render window, the
-//     pixels read back (vtkWindowToImageFilter), so both end with an image in memory.
-// Prints each side's frames per second and their ratio. Needs an X server (VTK): run under
+// trial of 50 landmarks joined by 49 links, 300 frames, drawn frame after frame at 800 x 600
+// in the free view, each drawing read back into memory so every side ends with the picture:
+//   - surface: the viewer's pane as shipped, VTK's Qt widget (QVTKOpenGLNativeWidget) showing
+//     render.stick's Context2D item painted by the pipeline's CPU device (RasterDevice2D),
+//     one texture upload a frame (design b), grabbed with grabFramebuffer;
+//   - cpu paint: the CPU device's part of that alone (content + RasterPainter, no OpenGL);
+//   - peer, OpenGL Context2D: the same item (PaneItem) in a vtkContextActor in the same kind
+//     of widget, VTK's OpenGL Context2D device, no multisampling (design a), grabbed alike;
+//   - peer, QPainter: the viewer's former pane (QPainter through the same Viewport into a
+//     QImage), kept here only as the old figure;
+//   - peer, VTK polydata: the 49 lines as polydata in an offscreen render window, read back.
+// Prints each side's frames per second. Needs an X server (VTK, Qt's xcb): run under
 // xvfb-run (the bench_view target does). Timing is only printed, never asserted.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
+#include <map>
 #include <memory>
+#include <string>
 
 #include <QApplication>
 #include <QImage>
+#include <QPainter>
+#include <QPixmap>
+#include <QTest>
 
 #include <benchmark/benchmark.h>
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
+#include <vtkContextActor.h>
+#include <vtkContextScene.h>
+#include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkNew.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderWindow.h>
+#include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
 #include <vtkWindowToImageFilter.h>
 
+#include "image_surface.hpp"
+#include "main_window.hpp"
+#include "pane_content.hpp"
+#include "pane_item.hpp"
+#include "raster_painter.hpp"
 #include "scene.hpp"
 #include "stick_pane.hpp"
 
 namespace {
+
+// CPU time of the whole process (every thread: Mesa's llvmpipe renders on worker threads),
+// seconds: frames per CPU second does not depend on what else the machine runs.
+double process_cpu_s() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// Sets the counters: frames per wall second and per process CPU second.
+void count_frames(benchmark::State& state, double cpu_start_s) {
+  const double cpu = process_cpu_s() - cpu_start_s;
+  state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["cpu_fps"] = static_cast<double>(state.iterations()) / cpu;
+}
 
 constexpr int kLandmarks = 50, kFrames = 300, kWidth = 800, kHeight = 600;
 
@@ -60,26 +96,156 @@ QApplication& app() {
   static int argc = 1;
   static char name[] = "bench_view";
   static char* argv[] = {name, nullptr};
-  static QApplication a(argc, argv);
-  return a;
+  static QApplication* a = [] {
+    kinelab_surface::use_surface_format();
+    return new QApplication(argc, argv);
+  }();
+  return *a;
 }
 
-void BM_ViewerPane(benchmark::State& state) {
+// A shown pane of the product at 800 x 600 in the free view.
+struct ShownPane {
+  kinelab_view::StickPane pane{&scene(), kinelab::render::Plane::invalid};
+  ShownPane() {
+    pane.resize(kWidth, kHeight);
+    pane.set_orbit({30, 15});
+    pane.show();
+    (void)QTest::qWaitForWindowExposed(&pane);
+  }
+};
+
+void BM_SurfaceCpuDevice(benchmark::State& state) {
   app();
-  kinelab_view::StickPane pane(&scene(), kinelab::render::Plane::invalid);
-  pane.resize(kWidth, kHeight);
-  pane.set_orbit({30, 15});
+  ShownPane shown;
+  int f = 0;
+  const double cpu0 = process_cpu_s();
+  for (auto _ : state) {
+    shown.pane.set_frame(f++ % kFrames);
+    const QImage shot = shown.pane.grabFramebuffer();  // paints, uploads, renders, reads back
+    benchmark::DoNotOptimize(shot.constBits());
+  }
+  count_frames(state, cpu0);
+}
+
+// The whole window in four-pane mode at 1100 x 800 (the docs' screenshot's size): every
+// frame shown as the slider shows it, the window grabbed (each pane's picture painted,
+// uploaded, rendered and read back, the Qt widgets drawn around them).
+void BM_FourPaneWindow(benchmark::State& state) {
+  app();
+  kinelab_view::MainWindow window;
+  window.show_scene(scene());
+  window.set_four_panes(true);
+  window.resize(1100, 800);
+  window.show();
+  (void)QTest::qWaitForWindowExposed(&window);
+  int f = 0;
+  const double cpu0 = process_cpu_s();
+  for (auto _ : state) {
+    window.show_frame_of_clock(f++ % kFrames);
+    const QPixmap shot = window.grab();
+    benchmark::DoNotOptimize(shot.cacheKey());
+  }
+  count_frames(state, cpu0);
+}
+
+// What every grab costs without a new picture (blit and read-back only).
+void BM_GrabOnly(benchmark::State& state) {
+  app();
+  ShownPane shown;
+  const double cpu0 = process_cpu_s();
+  for (auto _ : state) {
+    const QImage shot = shown.pane.grabFramebuffer();
+    benchmark::DoNotOptimize(shot.constBits());
+  }
+  count_frames(state, cpu0);
+}
+
+void BM_CpuDevicePaintOnly(benchmark::State& state) {
+  app();
+  ShownPane shown;  // only for its viewport (view, fitted zoom, size)
+  const auto viewport = shown.pane.viewport();
+  vtkNew<kinelab_view::PaneItem> item;
+  item->set_size(kWidth, kHeight);
+  item->label = shown.pane.label().toStdString();
+  kinelab_draw::RasterPainter painter(item, kWidth, kHeight);
+  int f = 0;
+  const double cpu0 = process_cpu_s();
+  for (auto _ : state) {
+    kinelab_view::fill_pane_content(scene(), viewport, f++ % kFrames, false, {}, item->content);
+    painter.render();
+    benchmark::DoNotOptimize(painter.image().rgb.data());
+  }
+  count_frames(state, cpu0);
+}
+
+void BM_PeerOpenGLContext2D(benchmark::State& state) {
+  app();
+  ShownPane shown;  // its viewport, as above
+  const auto viewport = shown.pane.viewport();
+  QVTKOpenGLNativeWidget widget;
+  vtkNew<vtkGenericOpenGLRenderWindow> window;
+  window->SetMultiSamples(0);
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(1, 1, 1);
+  window->AddRenderer(renderer);
+  vtkNew<kinelab_view::PaneItem> item;
+  item->set_size(kWidth, kHeight);
+  item->label = shown.pane.label().toStdString();
+  vtkNew<vtkContextActor> actor;
+  actor->GetScene()->AddItem(item);
+  actor->GetScene()->SetRenderer(renderer);
+  renderer->AddActor(actor);
+  widget.setRenderWindow(window);
+  window->GetInteractor()->SetInteractorStyle(nullptr);
+  widget.resize(kWidth, kHeight);
+  widget.show();
+  (void)QTest::qWaitForWindowExposed(&widget);
+  int f = 0;
+  const double cpu0 = process_cpu_s();
+  for (auto _ : state) {
+    kinelab_view::fill_pane_content(scene(), viewport, f++ % kFrames, false, {}, item->content);
+    window->Render();
+    const QImage shot = widget.grabFramebuffer();
+    benchmark::DoNotOptimize(shot.constBits());
+  }
+  count_frames(state, cpu0);
+}
+
+// The viewer's pane before VTK's widget: QPainter through the same Viewport (the old paintEvent).
+void paint_with_qpainter(QImage& image, const kinelab::render::Viewport& vp, Eigen::Index frame) {
+  QPainter p(&image);
+  p.fillRect(image.rect(), Qt::white);
+  p.setRenderHint(QPainter::Antialiasing);
+  const auto& s = scene();
+  const auto qt = [](const Eigen::Vector2d& v) { return QPointF(v.x(), v.y()); };
+  for (const auto& k : s.links) {
+    if (!s.points.has(frame, k.from) || !s.points.has(frame, k.to)) continue;
+    p.setPen(QPen(QColor(30, 30, 30), 2.0, Qt::SolidLine, Qt::RoundCap));
+    if (const auto seg = vp.line(s.points.at(frame, k.from), s.points.at(frame, k.to))) p.drawLine(qt(seg->a), qt(seg->b));
+  }
+  p.setPen(Qt::NoPen);
+  p.setBrush(QColor(40, 40, 40));
+  for (Eigen::Index l = 0; l < s.points.landmark_count(); ++l)
+    if (s.points.has(frame, l)) p.drawEllipse(qt(vp.to_pixel(s.points.at(frame, l))), 2.5, 2.5);
+  p.setPen(QColor(90, 90, 90));
+  p.drawText(QPointF(8, 16), QStringLiteral("free"));
+}
+
+void BM_PeerQPainter(benchmark::State& state) {
+  app();
+  ShownPane shown;
+  const auto viewport = shown.pane.viewport();
   QImage image(kWidth, kHeight, QImage::Format_ARGB32_Premultiplied);
   int f = 0;
+  const double cpu0 = process_cpu_s();
   for (auto _ : state) {
-    pane.set_frame(f++ % kFrames);
-    pane.render(&image);
+    paint_with_qpainter(image, viewport, f++ % kFrames);
     benchmark::DoNotOptimize(image.constBits());
   }
-  state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  count_frames(state, cpu0);
 }
 
-void BM_VtkPolyData(benchmark::State& state) {
+void BM_PeerVtkPolyData(benchmark::State& state) {
   const auto& pts = scene().points;
   vtkNew<vtkPoints> points;
   points->SetNumberOfPoints(kLandmarks);
@@ -110,6 +276,7 @@ void BM_VtkPolyData(benchmark::State& state) {
   grab->ReadFrontBufferOff();
   int f = 0;
   bool placed = false;
+  const double cpu0 = process_cpu_s();
   for (auto _ : state) {
     const int frame = f++ % kFrames;
     for (int l = 0; l < kLandmarks; ++l) {
@@ -126,35 +293,45 @@ void BM_VtkPolyData(benchmark::State& state) {
     grab->Update();
     benchmark::DoNotOptimize(grab->GetOutput()->GetScalarPointer());
   }
-  state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  count_frames(state, cpu0);
 }
 
-BENCHMARK(BM_ViewerPane)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
-BENCHMARK(BM_VtkPolyData)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(BM_SurfaceCpuDevice)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(BM_FourPaneWindow)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(BM_GrabOnly)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(BM_CpuDevicePaintOnly)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(BM_PeerOpenGLContext2D)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(BM_PeerQPainter)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(BM_PeerVtkPolyData)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 
-// Keeps each run's frames per second for the ratio printed at the end.
-class RatioReporter : public benchmark::ConsoleReporter {
+// Keeps each run's frames per second for the summary printed at the end.
+class FpsReporter : public benchmark::ConsoleReporter {
  public:
   void ReportRuns(const std::vector<Run>& runs) override {
     ConsoleReporter::ReportRuns(runs);
-    for (const auto& r : runs) {
-      const double fps = r.counters.at("fps");
-      if (r.benchmark_name().find("ViewerPane") != std::string::npos) viewer_fps = fps;
-      else vtk_fps = fps;
-    }
+    for (const auto& r : runs) fps[r.benchmark_name()] = r.counters.at("fps");
   }
-  double viewer_fps = 0, vtk_fps = 0;
+  double of(const std::string& part) const {
+    for (const auto& [name, v] : fps)
+      if (name.find(part) != std::string::npos) return v;
+    return 0;
+  }
+  std::map<std::string, double> fps;
 };
 
 }  // namespace
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
-  RatioReporter reporter;
+  FpsReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
-  if (reporter.viewer_fps > 0 && reporter.vtk_fps > 0)
-    std::printf("\n50 landmarks, %d x %d offscreen: viewer pane %.0f frames/s, VTK polydata %.0f frames/s; "
-                "viewer / VTK = %.2f\n",
-                kWidth, kHeight, reporter.viewer_fps, reporter.vtk_fps, reporter.viewer_fps / reporter.vtk_fps);
+  std::printf("\n50 landmarks, %d x %d, frames/s (wall time; each picture read back into memory):\n"
+              "  viewer surface (VTK Qt widget, CPU Context2D device, one upload)  %6.0f   (target >= 60)\n"
+              "    of which the CPU device's painting alone                        %6.0f\n"
+              "  peer: VTK Qt widget, OpenGL Context2D device (vtkContextActor)    %6.0f\n"
+              "  peer: the former QPainter pane into a QImage                      %6.0f\n"
+              "  peer: VTK polydata lines, offscreen window                        %6.0f\n",
+              kWidth, kHeight, reporter.of("SurfaceCpu"), reporter.of("PaintOnly"), reporter.of("OpenGLContext2D"),
+              reporter.of("QPainter"), reporter.of("PolyData"));
   return 0;
 }

@@ -9,6 +9,7 @@
 
 #include "link_angle.hpp"
 #include "orbit.hpp"
+#include "pane_content.hpp"
 #include "picking.hpp"
 #include "playback_clock.hpp"
 #include "scene.hpp"
@@ -197,6 +198,32 @@ TEST(ViewFitZoom, EveryLandmarkOfEveryFrameIsInThePane) {
   empty.points.fps = 10;
   empty.points.resize_missing(2);
   EXPECT_THROW(kinelab_view::fit_zoom(empty.points, {}, {10, 10}), std::invalid_argument);
+}
+
+// The pane's picture for the leg in the sagittal pane: by the closed form above the hip is at
+// pixel (100, 50), the knee (110, 100), the ankle (100, 150). Link 2 (ankle-toe) has no toe:
+// not drawn. The picked link 1 is highlighted; the legs' names are neither left_ nor right_:
+// the centre side. Off: no paths; on: one path per landmark (empty with one frame).
+TEST(ViewPaneContent, LinksAndLandmarksWhereTheViewportPutsThemPickedOnesHighlighted) {
+  const Scene s = leg();
+  kinelab_view::PaneContent c;
+  kinelab_view::fill_pane_content(s, sagittal_pane(), 0, false, {1}, c);
+  ASSERT_EQ(c.picture.links.size(), 2u);
+  EXPECT_EQ(c.picture.pane.width_px, 200);
+  const auto near = [](const Eigen::Vector2d& p, double x, double y) { return (p - Eigen::Vector2d(x, y)).norm() < 1e-9; };
+  EXPECT_TRUE(near(c.picture.links[0].px.a, 100, 50) && near(c.picture.links[0].px.b, 110, 100));
+  EXPECT_TRUE(near(c.picture.links[1].px.a, 110, 100) && near(c.picture.links[1].px.b, 100, 150));
+  EXPECT_FALSE(c.picture.links[0].highlighted);
+  EXPECT_TRUE(c.picture.links[1].highlighted);
+  EXPECT_EQ(c.picture.links[0].side, kinelab_draw::Side::centre);
+  ASSERT_EQ(c.landmarks.size(), 3u);
+  EXPECT_TRUE(near(c.landmarks[2], 100, 150));
+  EXPECT_TRUE(c.picture.trajectories.empty());
+  kinelab_view::fill_pane_content(s, sagittal_pane(), 0, true, {}, c);
+  EXPECT_EQ(c.picture.trajectories.size(), 4u);
+  EXPECT_FALSE(c.picture.links[1].highlighted) << "the vectors are reused, the flags set again";
+  kinelab_view::fill_pane_content(s, sagittal_pane(), 5, false, {}, c);
+  EXPECT_TRUE(c.picture.links.empty() && c.landmarks.empty()) << "a frame outside the points";
 }
 
 }  // namespace

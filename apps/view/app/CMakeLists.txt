@@ -1,13 +1,14 @@
 # kinelab-view: the Qt 5 Widgets window over kinelab_view_core. The window's code is a static
 # library (kinelab_view_app) so the GUI test drives the same window. Qt's moc runs for these
-# targets only (AUTOMOC set on them, not globally). The panes draw with QPainter through the
-# render library's Viewport; saved pictures come from the render.stick and render.four_pane plugins.
+# targets only (AUTOMOC set on them, not globally). The panes are VTK's Qt widget
+# (kinelab_vtk_surface) showing render.stick's Context2D item painted by the pipeline's CPU
+# device; saved pictures come from the render.stick and render.four_pane plugins.
 find_package(Qt5 REQUIRED COMPONENTS Widgets)
-add_library(kinelab_view_app STATIC main_window.cpp stick_pane.cpp event_slider.cpp plugin_stage.cpp
+add_library(kinelab_view_app STATIC main_window.cpp stick_pane.cpp pane_item.cpp event_slider.cpp plugin_stage.cpp
   scene_loader.cpp picture_saver.cpp)
 set_target_properties(kinelab_view_app PROPERTIES AUTOMOC ON)
 target_include_directories(kinelab_view_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(kinelab_view_app PUBLIC kinelab_view_core kinelab_host Qt5::Widgets PRIVATE kinelab_warnings)
+target_link_libraries(kinelab_view_app PUBLIC kinelab_view_core kinelab_vtk_surface kinelab_host Qt5::Widgets PRIVATE kinelab_warnings)
 # The plugin registry uses Boost.DLL with std::filesystem paths, as the host does.
 target_compile_definitions(kinelab_view_app PRIVATE BOOST_DLL_USE_STD_FS)
 

@@ -9,6 +9,7 @@
 #include <QApplication>
 #include <QTimer>
 
+#include "image_surface.hpp"
 #include "main_window.hpp"
 #include "orbit.hpp"
 #include "picture_saver.hpp"
@@ -132,6 +133,7 @@ int main(int argc, char** argv) {
   if (unset("DISPLAY") && unset("WAYLAND_DISPLAY") && unset("QT_QPA_PLATFORM"))
     return fail("the viewer needs a display (DISPLAY is not set): run it on a desktop or under xvfb-run, "
                 "or write a picture without a window with --save FILE", 1);
+  kinelab_surface::use_surface_format();  // VTK's OpenGL format, before the QApplication
   QApplication app(argc, argv);
   kinelab_view::MainWindow window;
   window.set_four_panes(!single);

@@ -3,58 +3,50 @@
 #include <algorithm>
 
 #include <QMouseEvent>
-#include <QPainter>
 #include <QRubberBand>
 
+#include "pane_item.hpp"
 #include "picking.hpp"
+#include "raster_painter.hpp"
 
 namespace kinelab_view {
-namespace {
-
-QPointF qt(const Eigen::Vector2d& p) { return {p.x(), p.y()}; }
-
-QColor link_colour(const Link& link) {
-  const QColor c(QString::fromStdString(link.colour));
-  return c.isValid() ? c : QColor(30, 30, 30);
-}
-
-}  // namespace
 
 StickPane::StickPane(const Scene* scene, kinelab::render::Plane plane, QWidget* parent)
-    : QWidget(parent), scene_(scene), plane_(plane) {
+    : ImageSurface(parent), scene_(scene), plane_(plane), item_(vtkSmartPointer<PaneItem>::New()) {
   setMinimumSize(200, 150);
   setMouseTracking(false);
-  setAttribute(Qt::WA_OpaquePaintEvent);
   band_ = new QRubberBand(QRubberBand::Rectangle, this);
 }
 
+StickPane::~StickPane() = default;
+
 void StickPane::set_frame(Eigen::Index frame) {
   frame_ = frame;
-  update();
+  invalidate();
 }
 void StickPane::set_trajectories(bool on) {
   trajectories_ = on;
-  update();
+  invalidate();
 }
 void StickPane::set_selection(std::vector<std::size_t> links) {
   selection_ = std::move(links);
-  update();
+  invalidate();
 }
 void StickPane::set_orbit(const Orbit& orbit) {
   orbit_ = orbit;
-  update();
+  invalidate();
   emit orbitChanged();
 }
 void StickPane::reset_zoom() {
   zoom_.reset();
-  update();
+  invalidate();
   emit zoomChanged();
 }
 void StickPane::scene_changed() {
   zoom_.reset();
   selection_.clear();
   frame_ = 0;
-  update();
+  invalidate();
 }
 
 kinelab::render::View StickPane::view() const {
@@ -86,42 +78,15 @@ QString StickPane::label() const {
       .arg(orbit_.theta_deg, 0, 'f', 1);
 }
 
-void StickPane::paintEvent(QPaintEvent*) {
-  QPainter p(this);
-  p.fillRect(rect(), Qt::white);
-  p.setRenderHint(QPainter::Antialiasing);
-  const auto vp = viewport();
-  const auto& pts = scene_->points;
-  const auto line = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-    if (const auto seg = vp.line(a, b)) p.drawLine(qt(seg->a), qt(seg->b));  // projected, zoomed, clipped
-  };
-  if (trajectories_) {
-    p.setPen(QPen(QColor(150, 185, 235), 1.0));
-    for (Eigen::Index l = 0; l < pts.landmark_count(); ++l)
-      for (Eigen::Index f = 1; f < pts.frames(); ++f)
-        if (pts.has(f - 1, l) && pts.has(f, l)) line(pts.at(f - 1, l), pts.at(f, l));
+const kinelab_draw::RgbImage& StickPane::paint_picture(int width_px, int height_px) {
+  if (!painter_ || painter_->image().width_px != width_px || painter_->image().height_px != height_px) {
+    item_->set_size(width_px, height_px);
+    painter_ = std::make_unique<kinelab_draw::RasterPainter>(item_, width_px, height_px);
   }
-  if (frame_ >= 0 && frame_ < pts.frames()) {
-    for (std::size_t i = 0; i < scene_->links.size(); ++i) {
-      const Link& k = scene_->links[i];
-      if (!pts.has(frame_, k.from) || !pts.has(frame_, k.to)) continue;
-      const bool picked = std::find(selection_.begin(), selection_.end(), i) != selection_.end();
-      p.setPen(QPen(picked ? QColor(0, 192, 192) : link_colour(k), picked ? 5.0 : 2.0, Qt::SolidLine, Qt::RoundCap));
-      line(pts.at(frame_, k.from), pts.at(frame_, k.to));
-    }
-    p.setPen(Qt::NoPen);
-    p.setBrush(QColor(40, 40, 40));
-    for (Eigen::Index l = 0; l < pts.landmark_count(); ++l) {
-      if (!pts.has(frame_, l)) continue;
-      const Eigen::Vector2d px = vp.to_pixel(pts.at(frame_, l));
-      if (px.x() >= 0 && px.y() >= 0 && px.x() <= width() && px.y() <= height()) p.drawEllipse(qt(px), 2.5, 2.5);
-    }
-  }
-  p.setPen(QColor(90, 90, 90));
-  p.drawText(QPointF(8, 16), label());
-  p.setPen(QColor(200, 200, 200));
-  p.setBrush(Qt::NoBrush);
-  p.drawRect(rect().adjusted(0, 0, -1, -1));
+  fill_pane_content(*scene_, viewport(), frame_, trajectories_, selection_, item_->content);
+  item_->label = label().toStdString();
+  painter_->render();
+  return painter_->image();
 }
 
 void StickPane::mousePressEvent(QMouseEvent* e) {
@@ -140,7 +105,7 @@ void StickPane::mouseMoveEvent(QMouseEvent* e) {
   } else if (dragging_ && free()) {
     const QPoint d = e->pos() - last_;
     orbit_.drag(d.x(), d.y());
-    update();
+    invalidate();
     emit orbitChanged();
   }
   last_ = e->pos();
@@ -153,7 +118,7 @@ void StickPane::mouseReleaseEvent(QMouseEvent* e) {
     const auto current = zoom();
     if (const auto z = zoom_to_rect(viewport(), current, {press_.x(), press_.y()}, {e->pos().x(), e->pos().y()})) {
       zoom_ = *z;
-      update();
+      invalidate();
       emit zoomChanged();
     }
     return;
@@ -163,7 +128,7 @@ void StickPane::mouseReleaseEvent(QMouseEvent* e) {
     if (free() && e->pos() != last_) {
       const QPoint d = e->pos() - last_;
       orbit_.drag(d.x(), d.y());
-      update();
+      invalidate();
       emit orbitChanged();
     }
     if ((e->pos() - press_).manhattanLength() <= 2)

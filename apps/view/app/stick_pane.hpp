@@ -1,29 +1,41 @@
 #pragma once
-// One pane of the viewer: the stick figure of the shown frame drawn with QPainter through
-// the render library's Viewport (eq. 3, the zoom, the pixel mapping and Cohen–Sutherland
-// clipping the pipeline's pictures use). A fixed plane (sagittal, frontal, transverse) or
+// One pane of the viewer, on VTK's Qt widget (kinelab_surface::ImageSurface): the stick
+// figure of the shown frame laid out by the render library's Viewport (eq. 3, the zoom, the
+// pixel mapping and Cohen–Sutherland clipping the pipeline's pictures use, pane_content.hpp)
+// and painted by render.stick's Context2D item on the pipeline's CPU device (pane_item.hpp). A fixed plane (sagittal, frontal, transverse) or
 // the free view, which a left drag turns (φ across, θ up and down). A right drag (or a
 // shift + left drag) draws a rubber band and zooms to it; a click picks the link under the
 // mouse; a double click fits the whole trial again.
 #include <optional>
 
+#include <memory>
+
 #include <QPoint>
-#include <QWidget>
 
 #include <kinelab/render/viewport.hpp>
 
+#include <vtkSmartPointer.h>
+
+#include "image_surface.hpp"
 #include "orbit.hpp"
 #include "scene.hpp"
 
 class QRubberBand;
 
+namespace kinelab_draw {
+class RasterPainter;
+}
+
 namespace kinelab_view {
 
-class StickPane : public QWidget {
+class PaneItem;
+
+class StickPane : public kinelab_surface::ImageSurface {
   Q_OBJECT
  public:
   /// `plane` Plane::invalid: the free view.
   StickPane(const Scene* scene, kinelab::render::Plane plane, QWidget* parent = nullptr);
+  ~StickPane() override;
 
   void set_frame(Eigen::Index frame);
   void set_trajectories(bool on);
@@ -50,7 +62,7 @@ class StickPane : public QWidget {
   void zoomChanged();
 
  protected:
-  void paintEvent(QPaintEvent* event) override;
+  const kinelab_draw::RgbImage& paint_picture(int width_px, int height_px) override;
   void mousePressEvent(QMouseEvent* event) override;
   void mouseMoveEvent(QMouseEvent* event) override;
   void mouseReleaseEvent(QMouseEvent* event) override;
@@ -67,6 +79,8 @@ class StickPane : public QWidget {
   QPoint press_, last_;
   bool dragging_ = false, banding_ = false;
   QRubberBand* band_ = nullptr;
+  vtkSmartPointer<PaneItem> item_;
+  std::unique_ptr<kinelab_draw::RasterPainter> painter_;  // the pipeline's CPU device, at the pane's size
 };
 
 }  // namespace kinelab_view

@@ -173,6 +173,15 @@ void StickCanvas::read_rgb(RgbImage& out) const { out = parts_->raster->image();
 
 const RgbImage& StickCanvas::image() const { return parts_->raster->image(); }
 
+vtkSmartPointer<vtkContextItem> stick_item(const StickPicture* picture, const CanvasLayout* layout,
+                                           const CanvasText* text) {
+  auto item = vtkSmartPointer<StickItem>::New();
+  item->figure = picture;
+  item->layout = layout;
+  item->text = text;
+  return item;
+}
+
 void draw_stick_picture(const StickPicture& picture, const CanvasLayout& layout, const CanvasText& text,
                         const std::filesystem::path& png_path, const std::filesystem::path& svg_path,
                         VectorFormat format) {

@@ -14,6 +14,10 @@
 #include "context_output.hpp"
 #include "stick_picture.hpp"
 
+#include <vtkSmartPointer.h>
+
+class vtkContextItem;
+
 namespace kinelab_draw {
 
 /// What the picture says besides its lines.
@@ -46,6 +50,12 @@ class StickCanvas {
   struct Parts;                   // the Context2D item and its window
   std::unique_ptr<Parts> parts_;
 };
+
+/// The canvas's Context2D item alone, painting `picture` with `text` in `layout` (all three
+/// read at each paint; they must outlive it): for a screen that paints it itself (the
+/// desktop viewer, through a RasterPainter or a vtkContextActor).
+vtkSmartPointer<vtkContextItem> stick_item(const StickPicture* picture, const CanvasLayout* layout,
+                                           const CanvasText* text);
 
 /// Renders `picture` once and writes a PNG at `png_path` and an SVG at `svg_path`, each only
 /// when its path is not empty. Throws kinelab::DataError when VTK cannot write a file.

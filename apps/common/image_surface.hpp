@@ -1,0 +1,44 @@
+#pragma once
+// The drawing surface of the desktop tools: VTK's Qt widget (QVTKOpenGLNativeWidget) showing
+// one RGB picture, pixel for pixel (an image actor under a parallel camera that maps one
+// image pixel to one widget pixel, no interpolation, no multisampling). The picture is
+// painted by a subclass on the CPU with the pipeline's own Context2D device
+// (RasterDevice2D through kinelab_draw::RasterPainter/StickCanvas), so the screen shows the
+// pixels the render plugins would save. invalidate() marks it out of date; it is painted
+// once before the next frame is shown (several changes between two frames cost one paint)
+// and uploaded as one texture. Mouse and key events stay Qt's (the subclass's handlers):
+// VTK's interactor has no style, so it neither turns a camera nor quits on 'q'.
+#include <QVTKOpenGLNativeWidget.h>
+
+#include <memory>
+
+#include "rgb_image.hpp"
+
+namespace kinelab_surface {
+
+/// The OpenGL format the surface needs (VTK's, without multisampling). Call before the
+/// QApplication is made.
+void use_surface_format();
+
+class ImageSurface : public QVTKOpenGLNativeWidget {
+  Q_OBJECT
+ public:
+  explicit ImageSurface(QWidget* parent = nullptr);
+  ~ImageSurface() override;
+
+  /// The picture is out of date: paint it again before the next frame is shown.
+  void invalidate();
+
+ protected:
+  /// Paints the picture at `width_px` x `height_px` (the widget's size) and returns it; it
+  /// must stay valid until the next call.
+  virtual const kinelab_draw::RgbImage& paint_picture(int width_px, int height_px) = 0;
+  void paintGL() override;
+
+ private:
+  struct Parts;  // the render window, renderer, image actor and the image data over the pixels
+  std::unique_ptr<Parts> parts_;
+  bool dirty_ = true;
+};
+
+}  // namespace kinelab_surface
