@@ -1,36 +1,49 @@
 #include "frame_view.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 #include <QMouseEvent>
-#include <QPainter>
 #include <QWheelEvent>
+
+#include <vtkContext2D.h>
 
 #include <kinelab/render/clipping.hpp>
 
 namespace kinelab_digitize {
 namespace {
 
-const QColor kStick(255, 220, 0);       // stick links without a colour of their own
-const QColor kPoint(0, 255, 255);       // placed points
-const QColor kCurrent(255, 0, 255);     // the current landmark's point
-const QColor kPrediction(0, 255, 0);    // the predicted point
-const QColor kTrajectory(255, 140, 0);  // a landmark's path over all frames
+constexpr Rgb kStick{255, 220, 0};       // stick links without a colour of their own
+constexpr Rgb kPoint{0, 255, 255};       // placed points
+constexpr Rgb kCurrent{255, 0, 255};     // the current landmark's point
+constexpr Rgb kPrediction{0, 255, 0};    // the predicted point
+constexpr Rgb kTrajectory{255, 140, 0};  // a landmark's path over all frames
+constexpr Rgb kOutline{0, 0, 0};
+
+// A model link's "#rrggbb" colour, or the stick colour.
+Rgb link_colour(const std::string& hex) {
+  const QColor c(QString::fromStdString(hex));
+  if (hex.empty() || !c.isValid()) return kStick;
+  return {static_cast<unsigned char>(c.red()), static_cast<unsigned char>(c.green()), static_cast<unsigned char>(c.blue())};
+}
 constexpr double kGrabRadiusPx = 8.0;   // a press this near a point (widget px) drags it
 
 }  // namespace
 
-FrameView::FrameView(QWidget* parent) : QWidget(parent) {
+FrameView::FrameView(QWidget* parent) : ImageSurface(parent) {
   setMouseTracking(true);
   setMinimumSize(320, 240);
   setFocusPolicy(Qt::NoFocus);
 }
 
+FrameView::~FrameView() = default;
+
 void FrameView::set_image(QImage image) {
   const bool new_size = image.size() != image_.size();
   image_ = std::move(image);
   if (new_size || !fitted_) fit();
-  update();
+  invalidate();
 }
 
 void FrameView::set_overlay(const kinelab::Points2D* points, const kinelab::BodyModel* model, Eigen::Index frame,
@@ -41,7 +54,7 @@ void FrameView::set_overlay(const kinelab::Points2D* points, const kinelab::Body
   landmark_ = landmark;
   prediction_ = prediction;
   mode_ = mode;
-  update();
+  invalidate();
 }
 
 Eigen::Vector2d FrameView::widget_to_image(const QPointF& w) const {
@@ -57,32 +70,72 @@ void FrameView::fit() {
   scale_ = std::min(static_cast<double>(width()) / image_.width(), static_cast<double>(height()) / image_.height());
   offset_ = QPointF((width() - image_.width() * scale_) / 2.0, (height() - image_.height() * scale_) / 2.0);
   fitted_ = true;
-  update();
+  invalidate();
 }
 
 void FrameView::zoom_by(double factor) {
   const QPointF c(width() / 2.0, height() / 2.0);
   offset_ = c + (offset_ - c) * factor;
   scale_ *= factor;
-  update();
+  invalidate();
 }
 
 void FrameView::zoom_on(const Eigen::Vector2d& uv, double factor) {
   fit();
   scale_ *= factor;
   offset_ = QPointF(width() / 2.0 - (uv.x() + 0.5) * scale_, height() / 2.0 - (uv.y() + 0.5) * scale_);
-  update();
+  invalidate();
 }
 
-void FrameView::resizeEvent(QResizeEvent*) { fit(); }
+void FrameView::resizeEvent(QResizeEvent* event) {
+  ImageSurface::resizeEvent(event);  // QOpenGLWidget's: the framebuffer follows the size
+  fit();
+}
 
-void FrameView::paintEvent(QPaintEvent*) {
-  QPainter p(this);
-  p.fillRect(rect(), Qt::black);
-  if (image_.isNull()) return;
-  p.drawImage(QRectF(offset_, QSizeF(image_.width() * scale_, image_.height() * scale_)), image_);
-  if (!points_) return;
-  p.setRenderHint(QPainter::Antialiasing);
+const kinelab_draw::RgbImage& FrameView::paint_picture(int width_px, int height_px) {
+  picture_.width_px = width_px;
+  picture_.height_px = height_px;
+  picture_.rgb.assign(static_cast<std::size_t>(width_px) * static_cast<std::size_t>(height_px) * 3, 0);
+  if (image_.isNull()) return picture_;
+  paint_camera();
+  if (!points_) return picture_;
+  lay_out_overlay();
+  device_->set_target(&picture_, true);
+  painter_->Begin(device_);
+  struct EndPainting {  // End() even when painting throws: the painter holds the device
+    vtkContext2D* p;
+    ~EndPainting() { p->End(); }
+  } end{painter_};
+  item_->Paint(painter_);
+  return picture_;
+}
+
+// Widget pixel (x, y) (its centre at x + 0.5) shows the image pixel under that centre.
+void FrameView::paint_camera() {
+  const QImage rgb = image_.format() == QImage::Format_RGB888 ? image_ : image_.convertToFormat(QImage::Format_RGB888);
+  const int w = picture_.width_px, h = picture_.height_px;
+  std::vector<int> column(static_cast<std::size_t>(w));
+  for (int x = 0; x < w; ++x) {
+    const int u = static_cast<int>(std::floor((x + 0.5 - offset_.x()) / scale_));
+    column[static_cast<std::size_t>(x)] = u >= 0 && u < rgb.width() ? u : -1;
+  }
+  for (int y = 0; y < h; ++y) {
+    const int v = static_cast<int>(std::floor((y + 0.5 - offset_.y()) / scale_));
+    if (v < 0 || v >= rgb.height()) continue;
+    const unsigned char* src = rgb.constScanLine(v);
+    unsigned char* dst = picture_.rgb.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(w) * 3;
+    for (int x = 0; x < w; ++x, dst += 3)
+      if (const int u = column[static_cast<std::size_t>(x)]; u >= 0) std::copy_n(src + 3 * u, 3, dst);
+  }
+}
+
+void FrameView::lay_out_overlay() {
+  item_->height_px = picture_.height_px;
+  auto& lines = item_->lines;
+  auto& discs = item_->discs;
+  lines.clear();
+  discs.clear();
+  item_->marks.clear();
   const kinelab::render::Rect pane{0.0, 0.0, static_cast<double>(width()), static_cast<double>(height())};
   auto widget = [&](Eigen::Index f, Eigen::Index l) -> std::optional<Eigen::Vector2d> {
     if (f < 0 || f >= points_->frames() || !points_->has(f, l)) return std::nullopt;
@@ -90,18 +143,17 @@ void FrameView::paintEvent(QPaintEvent*) {
     return Eigen::Vector2d(q.x(), q.y());
   };
   // A line between two widget points, clipped to the view by the 4-bit region codes.
-  auto line = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b, const QColor& colour, double width_px) {
-    if (const auto s = kinelab::render::clip_segment({a, b}, pane)) {
-      p.setPen(QPen(colour, width_px));
-      p.drawLine(QPointF(s->a.x(), s->a.y()), QPointF(s->b.x(), s->b.y()));
-    }
+  auto line = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Rgb& colour, double width_px,
+                  std::vector<OverlayLine>* list = nullptr) {
+    if (const auto s = kinelab::render::clip_segment({a, b}, pane))
+      (list ? *list : lines).push_back({s->a, s->b, colour, width_px});
   };
   if (mode_ == OverlayMode::stick_figure && model_) {
     for (const auto& link : model_->links) {
       const auto from = points_->landmark_index(link.from), to = points_->landmark_index(link.to);
       if (!from || !to) continue;
       const auto a = widget(frame_, *from), b = widget(frame_, *to);
-      if (a && b) line(*a, *b, link.colour.empty() ? kStick : QColor(QString::fromStdString(link.colour)), 2.5);
+      if (a && b) line(*a, *b, link_colour(link.colour), 2.5);
     }
   }
   if (mode_ == OverlayMode::trajectory) {
@@ -113,9 +165,7 @@ void FrameView::paintEvent(QPaintEvent*) {
       has_last = q.has_value();  // a missing frame breaks the path
       if (q) {
         last = *q;
-        p.setPen(QPen(kTrajectory, 1.0));
-        p.setBrush(Qt::NoBrush);
-        p.drawEllipse(QPointF(q->x(), q->y()), 2.5, 2.5);
+        discs.push_back({*q, 2.5, std::nullopt, kTrajectory, 1.0});
       }
     }
   }
@@ -123,16 +173,14 @@ void FrameView::paintEvent(QPaintEvent*) {
     if (mode_ == OverlayMode::trajectory && l != landmark_) continue;
     if (const auto q = widget(frame_, l)) {
       const bool current = l == landmark_;
-      p.setPen(QPen(Qt::black, 1.0));
-      p.setBrush(current ? kCurrent : kPoint);
-      p.drawEllipse(QPointF(q->x(), q->y()), current ? 5.0 : 4.0, current ? 5.0 : 4.0);
+      discs.push_back({*q, current ? 5.0 : 4.0, current ? kCurrent : kPoint, kOutline, 1.0});
     }
   }
   if (prediction_) {
     const QPointF c = image_to_widget(*prediction_);
-    p.setPen(QPen(kPrediction, 1.5));
-    p.drawLine(c - QPointF(8, 0), c + QPointF(8, 0));
-    p.drawLine(c - QPointF(0, 8), c + QPointF(0, 8));
+    const Eigen::Vector2d centre(c.x(), c.y());
+    line(centre - Eigen::Vector2d(8, 0), centre + Eigen::Vector2d(8, 0), kPrediction, 1.5, &item_->marks);
+    line(centre - Eigen::Vector2d(0, 8), centre + Eigen::Vector2d(0, 8), kPrediction, 1.5, &item_->marks);
   }
 }
 
@@ -175,7 +223,7 @@ void FrameView::mouseMoveEvent(QMouseEvent* event) {
   if (pan_from_) {
     offset_ += event->localPos() - *pan_from_;
     pan_from_ = event->localPos();
-    update();
+    invalidate();
   } else if (dragging_ && (event->buttons() & Qt::LeftButton)) {
     drag_at_ = event->localPos();
   }
@@ -205,7 +253,7 @@ void FrameView::wheelEvent(QWheelEvent* event) {
   const QPointF at = event->position();
   offset_ = at + (offset_ - at) * factor;
   scale_ *= factor;
-  update();
+  invalidate();
 }
 
 }  // namespace kinelab_digitize

@@ -1,8 +1,11 @@
 #pragma once
-// The picture of one frame with what has been digitized drawn over it: the stick figure of
-// the points of this frame (the body model's links, clipped to the view with the SDK render
-// library's region-code clipping), the points, the current landmark's prediction, and in
-// trajectory mode one landmark's path over all frames. Zoom (wheel, keys) and pan (right
+// The picture of one frame with what has been digitized drawn over it, on VTK's Qt widget
+// (kinelab_surface::ImageSurface, as the viewer's panes): the camera picture at the view's
+// zoom and pan (nearest pixel), then the overlay painted by the pipeline's CPU Context2D
+// device (overlay_item.hpp): the stick figure of the points of this frame (the body model's
+// links, clipped to the view with the SDK render library's region-code clipping), the
+// points, the current landmark's prediction, and in trajectory mode one landmark's path over
+// all frames. Zoom (wheel, keys) and pan (right
 // or middle drag) change only the view. A left click reports the image point; a left drag
 // that starts on a point moves that point: any landmark's point of this frame with the stick
 // figure, any frame's point of the current landmark with its trajectory.
@@ -12,22 +15,30 @@
 #include <vector>
 
 #include <QImage>
-#include <QWidget>
+
+#include <vtkNew.h>
 
 #include <Eigen/Core>
 
 #include <kinelab/data/body_model.hpp>
 #include <kinelab/data/points2d.hpp>
 
+#include "image_surface.hpp"
+#include "overlay_item.hpp"
+#include "raster_device_2d.hpp"
+
+class vtkContext2D;
+
 namespace kinelab_digitize {
 
 /// What the overlay shows.
 enum class OverlayMode { invalid = 0, stick_figure, trajectory };
 
-class FrameView : public QWidget {
+class FrameView : public kinelab_surface::ImageSurface {
   Q_OBJECT
  public:
   explicit FrameView(QWidget* parent = nullptr);
+  ~FrameView() override;
 
   /// The frame's picture (already adjusted for brightness and contrast).
   void set_image(QImage image);
@@ -50,7 +61,7 @@ class FrameView : public QWidget {
   void cursor_moved(double u, double v);                               ///< image px under the mouse
 
  protected:
-  void paintEvent(QPaintEvent* event) override;
+  const kinelab_draw::RgbImage& paint_picture(int width_px, int height_px) override;
   void mousePressEvent(QMouseEvent* event) override;
   void mouseMoveEvent(QMouseEvent* event) override;
   void mouseReleaseEvent(QMouseEvent* event) override;
@@ -58,6 +69,10 @@ class FrameView : public QWidget {
   void resizeEvent(QResizeEvent* event) override;
 
  private:
+  /// The camera picture at the zoom and pan into picture_ (black around it).
+  void paint_camera();
+  /// The overlay's lines and discs in widget pixels into item_.
+  void lay_out_overlay();
   /// The (frame, landmark) of the point drawn nearest `w` within the grab radius.
   std::optional<std::pair<Eigen::Index, Eigen::Index>> point_near(const QPointF& w) const;
 
@@ -74,6 +89,10 @@ class FrameView : public QWidget {
   std::optional<std::pair<Eigen::Index, Eigen::Index>> dragging_;
   std::optional<QPointF> drag_at_;
   QPointF press_at_;
+  kinelab_draw::RgbImage picture_;  // what the surface shows
+  vtkNew<OverlayItem> item_;
+  vtkNew<kinelab_draw::RasterDevice2D> device_;
+  vtkNew<vtkContext2D> painter_;
 };
 
 }  // namespace kinelab_digitize

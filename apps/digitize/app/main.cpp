@@ -6,6 +6,7 @@
 #include <QApplication>
 #include <QTimer>
 
+#include "image_surface.hpp"
 #include "main_window.hpp"
 
 namespace {
@@ -90,6 +91,7 @@ int main(int argc, char** argv) {
                  "desktop, over ssh -X, or under xvfb-run for scripts\n";
     return 2;
   }
+  kinelab_surface::use_surface_format();  // VTK's OpenGL format, before the QApplication
   QApplication app(argc, argv);
   try {
     kinelab_digitize::MainWindow window(options);
