@@ -1,3 +1,6 @@
+// VTK's OpenGL loader before any Qt header (Qt's qopengl.h includes gl.h, which glew refuses).
+#include <vtk_glew.h>
+
 #include "image_surface.hpp"
 
 #include <QSurfaceFormat>
@@ -6,13 +9,13 @@
 #include <vector>
 
 #include <vtkGenericOpenGLRenderWindow.h>
-#include <vtkImageData.h>
 #include <vtkNew.h>
-#include <vtkPointData.h>
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
-#include <vtkTexture.h>
-#include <vtkUnsignedCharArray.h>
+#include <vtkCallbackCommand.h>
+#include <vtkOpenGLFramebufferObject.h>
+#include <vtkOpenGLState.h>
+#include <vtkTextureObject.h>
 
 namespace kinelab_surface {
 
@@ -25,25 +28,44 @@ void use_surface_format() {
 struct ImageSurface::Parts {
   vtkNew<vtkGenericOpenGLRenderWindow> window;
   vtkNew<vtkRenderer> renderer;
-  vtkNew<vtkTexture> texture;
+  vtkNew<vtkTextureObject> texture;           // the picture, uploaded once a paint
+  vtkNew<vtkOpenGLFramebufferObject> source;  // reads the texture for the copy
+  vtkNew<vtkCallbackCommand> copy;            // after the renderer: the copy into VTK's frame
+  bool uploaded = false;
   std::vector<unsigned char> rows;  // the picture as RGBA, bottom row first, as a texture reads it
-  vtkNew<vtkImageData> image;
-  vtkNew<vtkUnsignedCharArray> pixels;
   int width = 0, height = 0;
 };
+
+// The picture into the frame VTK is drawing (bound for drawing at the renderer's end): the
+// texture uploaded once, then one framebuffer copy of the same size, no flip, no shading
+// (Mesa's llvmpipe does it as a plain memory copy; a textured quad costs it a shader run
+// per pixel).
+void ImageSurface::copy_picture(Parts& p) {
+  if (p.width == 0 || p.height == 0) return;
+  p.texture->SetContext(p.window);
+  if (!p.uploaded) {
+    p.texture->Create2DFromRaw(static_cast<unsigned>(p.width), static_cast<unsigned>(p.height), 4, VTK_UNSIGNED_CHAR,
+                               p.rows.data());
+    p.uploaded = true;
+  }
+  p.source->SetContext(p.window);
+  vtkOpenGLState* state = p.window->GetState();
+  state->PushReadFramebufferBinding();
+  p.source->Bind(GL_READ_FRAMEBUFFER);
+  p.source->AddColorAttachment(0, p.texture);
+  p.source->ActivateReadBuffer(0);
+  glBlitFramebuffer(0, 0, p.width, p.height, 0, 0, p.width, p.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  state->PopReadFramebufferBinding();
+}
 
 ImageSurface::ImageSurface(QWidget* parent) : QVTKOpenGLNativeWidget(parent), parts_(std::make_unique<Parts>()) {
   auto& p = *parts_;
   p.window->SetMultiSamples(0);
   p.window->AddRenderer(p.renderer);
   p.renderer->SetBackground(1, 1, 1);
-  p.pixels->SetNumberOfComponents(4);
-  p.image->GetPointData()->SetScalars(p.pixels);
-  p.texture->SetInputData(p.image);
-  p.texture->InterpolateOff();
-  p.texture->SetColorModeToDirectScalars();
-  p.renderer->SetBackgroundTexture(p.texture);
-  p.renderer->TexturedBackgroundOn();
+  p.copy->SetClientData(&p);
+  p.copy->SetCallback([](vtkObject*, unsigned long, void* parts, void*) { copy_picture(*static_cast<Parts*>(parts)); });
+  p.renderer->AddObserver(vtkCommand::EndEvent, p.copy);
   setRenderWindow(p.window);
   p.window->GetInteractor()->SetInteractorStyle(nullptr);
   setMinimumSize(40, 30);
@@ -75,14 +97,11 @@ void ImageSurface::paintGL() {
         dst[3] = 255;
       }
     }
-    p.pixels->SetVoidArray(p.rows.data(), static_cast<vtkIdType>(p.rows.size()), 1);
-    p.pixels->Modified();
     if (picture.width_px != p.width || picture.height_px != p.height) {
       p.width = picture.width_px;
       p.height = picture.height_px;
-      p.image->SetDimensions(p.width, p.height, 1);
     }
-    p.image->Modified();
+    p.uploaded = false;
     dirty_ = false;
     p.window->Render();
   }

@@ -1,7 +1,9 @@
 #pragma once
 // The drawing surface of the desktop tools: VTK's Qt widget (QVTKOpenGLNativeWidget) showing
-// one RGB picture, pixel for pixel (an image actor under a parallel camera that maps one
-// image pixel to one widget pixel, no interpolation, no multisampling). The picture is
+// one RGB picture, pixel for pixel: uploaded as one texture a paint and copied into the
+// frame VTK's renderer draws by one framebuffer blit of the same size (no scaling, no
+// interpolation, no multisampling; under Mesa's llvmpipe a textured quad cost about three
+// times as much, docs/viewing.md "The drawing surface"). The picture is
 // painted by a subclass on the CPU with the pipeline's own Context2D device
 // (RasterDevice2D through kinelab_draw::RasterPainter/StickCanvas), so the screen shows the
 // pixels the render plugins would save. invalidate() marks it out of date; it is painted
@@ -36,7 +38,8 @@ class ImageSurface : public QVTKOpenGLNativeWidget {
   void paintGL() override;
 
  private:
-  struct Parts;  // the render window, renderer, image actor and the image data over the pixels
+  struct Parts;  // the render window, renderer, the picture's texture and its copy
+  static void copy_picture(Parts& p);
   std::unique_ptr<Parts> parts_;
   bool dirty_ = true;
 };
