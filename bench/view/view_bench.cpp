@@ -3,15 +3,19 @@
 // in the free view, each drawing read back into memory so every side ends with the picture:
 //   - surface: the viewer's pane as shipped, VTK's Qt widget (QVTKOpenGLNativeWidget) showing
 //     render.stick's Context2D item painted by the pipeline's CPU device (RasterDevice2D),
-//     one texture upload a frame (design b), grabbed with grabFramebuffer;
+//     one texture upload and one framebuffer blit a frame (design b), grabbed with
+//     grabFramebuffer; and the whole window in four-pane mode, grabbed;
 //   - cpu paint: the CPU device's part of that alone (content + RasterPainter, no OpenGL);
 //   - peer, OpenGL Context2D: the same item (PaneItem) in a vtkContextActor in the same kind
 //     of widget, VTK's OpenGL Context2D device, no multisampling (design a), grabbed alike;
 //   - peer, QPainter: the viewer's former pane (QPainter through the same Viewport into a
 //     QImage), kept here only as the old figure;
 //   - peer, VTK polydata: the 49 lines as polydata in an offscreen render window, read back.
-// Prints each side's frames per second. Needs an X server (VTK, Qt's xcb): run under
-// xvfb-run (the bench_view target does). Timing is only printed, never asserted.
+// Prints each side's frames per second by wall time and by the process's CPU time (all
+// threads: llvmpipe renders on worker threads; the CPU figure does not depend on what else
+// the machine runs, the wall figure is what a user sees on an idle machine). Needs an X
+// server (VTK, Qt's xcb): run under xvfb-run (the bench_view target does). Timing is only
+// printed, never asserted.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -309,14 +313,22 @@ class FpsReporter : public benchmark::ConsoleReporter {
  public:
   void ReportRuns(const std::vector<Run>& runs) override {
     ConsoleReporter::ReportRuns(runs);
-    for (const auto& r : runs) fps[r.benchmark_name()] = r.counters.at("fps");
+    for (const auto& r : runs) {
+      fps[r.benchmark_name()] = r.counters.at("fps");
+      cpu_fps[r.benchmark_name()] = r.counters.at("cpu_fps");
+    }
   }
-  double of(const std::string& part) const {
+  // "wall fps / CPU fps" of the run whose name has `part`.
+  std::string of(const std::string& part) const {
     for (const auto& [name, v] : fps)
-      if (name.find(part) != std::string::npos) return v;
-    return 0;
+      if (name.find(part) != std::string::npos) {
+        char text[64];
+        std::snprintf(text, sizeof text, "%6.0f / %6.0f", v, cpu_fps.at(name));
+        return text;
+      }
+    return "-";
   }
-  std::map<std::string, double> fps;
+  std::map<std::string, double> fps, cpu_fps;
 };
 
 }  // namespace
@@ -325,13 +337,16 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   FpsReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
-  std::printf("\n50 landmarks, %d x %d, frames/s (wall time; each picture read back into memory):\n"
-              "  viewer surface (VTK Qt widget, CPU Context2D device, one upload)  %6.0f   (target >= 60)\n"
-              "    of which the CPU device's painting alone                        %6.0f\n"
-              "  peer: VTK Qt widget, OpenGL Context2D device (vtkContextActor)    %6.0f\n"
-              "  peer: the former QPainter pane into a QImage                      %6.0f\n"
-              "  peer: VTK polydata lines, offscreen window                        %6.0f\n",
-              kWidth, kHeight, reporter.of("SurfaceCpu"), reporter.of("PaintOnly"), reporter.of("OpenGLContext2D"),
-              reporter.of("QPainter"), reporter.of("PolyData"));
+  std::printf("\n50 landmarks, frames/s by wall time / by the process's CPU time (every thread; each picture read back):\n"
+              "  viewer pane, %d x %d: VTK Qt widget, CPU Context2D device, one upload + blit  %s  (target >= 60)\n"
+              "  viewer window, four panes, 1100 x 800, grabbed whole                        %s\n"
+              "  the grab alone (no new picture)                                             %s\n"
+              "  the CPU device's painting alone                                             %s\n"
+              "  peer: VTK Qt widget, OpenGL Context2D device (vtkContextActor)              %s\n"
+              "  peer: the former QPainter pane into a QImage                                %s\n"
+              "  peer: VTK polydata lines, offscreen window                                  %s\n",
+              kWidth, kHeight, reporter.of("SurfaceCpu").c_str(), reporter.of("FourPane").c_str(),
+              reporter.of("GrabOnly").c_str(), reporter.of("PaintOnly").c_str(), reporter.of("OpenGLContext2D").c_str(),
+              reporter.of("QPainter").c_str(), reporter.of("PolyData").c_str());
   return 0;
 }
