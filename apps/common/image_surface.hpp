@@ -2,7 +2,7 @@
 // The drawing surface of the desktop tools: VTK's Qt widget (QVTKOpenGLNativeWidget) showing
 // one RGB picture, pixel for pixel: uploaded as one texture a paint and copied into the
 // frame VTK's renderer draws by one framebuffer blit of the same size (no scaling, no
-// interpolation, no multisampling; under Mesa's llvmpipe a textured quad cost about three
+// interpolation, no multisampling; under Mesa's llvmpipe a textured quad cost two to three
 // times as much, docs/viewing.md "The drawing surface"). The picture is
 // painted by a subclass on the CPU with the pipeline's own Context2D device
 // (RasterDevice2D through kinelab_draw::RasterPainter/StickCanvas), so the screen shows the
