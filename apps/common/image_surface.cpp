@@ -83,6 +83,7 @@ void ImageSurface::paintGL() {
   const int widget_w = std::max(1, width()), widget_h = std::max(1, height());
   if (dirty_ || widget_w != p.width || widget_h != p.height) {
     const kinelab_draw::RgbImage& picture = paint_picture(widget_w, widget_h);
+    painted_ = &picture;
     // Bottom row first and RGBA: the texture is uploaded as it is stored (an RGB upload
     // costs Mesa's llvmpipe a per-pixel format conversion several times this loop).
     const int w = picture.width_px, h = picture.height_px;

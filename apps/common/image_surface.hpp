@@ -30,6 +30,8 @@ class ImageSurface : public QVTKOpenGLNativeWidget {
 
   /// The picture is out of date: paint it again before the next frame is shown.
   void invalidate();
+  /// The picture last painted (rows from the top), what the widget shows.
+  const kinelab_draw::RgbImage& painted() const { return *painted_; }
 
  protected:
   /// Paints the picture at `width_px` x `height_px` (the widget's size) and returns it; it
@@ -42,6 +44,8 @@ class ImageSurface : public QVTKOpenGLNativeWidget {
   static void copy_picture(Parts& p);
   std::unique_ptr<Parts> parts_;
   bool dirty_ = true;
+  const kinelab_draw::RgbImage* painted_ = &kEmpty;
+  static inline const kinelab_draw::RgbImage kEmpty{};
 };
 
 }  // namespace kinelab_surface

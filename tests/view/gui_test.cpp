@@ -3,7 +3,8 @@
 // CLI. Play advances frames; a drag turns the free view by the expected φ/θ; clicking two
 // links shows their angle equal to metric.relative_angle's (series.csv) at that frame; the
 // saved PNG/SVG (render.stick) is not blank; the pane draws the links where the projection
-// puts them; a rubber band zooms to its rectangle; trajectories draw more.
+// puts them; the pane is VTK's Qt widget showing the CPU device's picture exactly; a rubber
+// band zooms to its rectangle; trajectories draw more.
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +13,7 @@
 #include <QApplication>
 #include <QImage>
 #include <QTest>
+#include <QVTKOpenGLNativeWidget.h>
 
 #include <gtest/gtest.h>
 
@@ -228,6 +230,35 @@ TEST_F(ViewGui, ThePaneDrawsTheLinksWhereTheProjectionSaysAndTheSavedPictureIsNo
   EXPECT_NE(text.find("<svg"), std::string::npos);
   EXPECT_NE(text.find("polyline"), std::string::npos) << "vector lines";
   EXPECT_THROW(w.save_view(dir_->path() / "view.bmp"), kinelab::Error);
+}
+
+// The pane is VTK's Qt widget, and what it shows is the CPU device's picture pixel for pixel
+// (the texture upload and the blit neither move, flip, scale nor blend it): exact equality,
+// every pixel. The picture has the links (not all white).
+TEST_F(ViewGui, ThePaneIsVtksQtWidgetShowingTheCpuDevicesPictureExactly) {
+  MainWindow w;
+  w.open_target(run_dir());
+  w.set_four_panes(false);
+  ASSERT_TRUE(show_active(w));
+  auto* pane = w.free_pane();
+  ASSERT_NE(qobject_cast<QVTKOpenGLNativeWidget*>(pane), nullptr);
+  pane->set_orbit({25, 10});
+  w.set_trajectories(true);
+  const QImage shot = pane->grab().toImage();
+  const kinelab_draw::RgbImage& painted = pane->painted();
+  ASSERT_EQ(painted.width_px, shot.width());
+  ASSERT_EQ(painted.height_px, shot.height());
+  long differing = 0, ink = 0;
+  for (int y = 0; y < shot.height(); ++y)
+    for (int x = 0; x < shot.width(); ++x) {
+      const unsigned char* p = painted.rgb.data() + (static_cast<std::size_t>(y) * static_cast<std::size_t>(painted.width_px) +
+                                                     static_cast<std::size_t>(x)) * 3;
+      const QRgb c = shot.pixel(x, y);
+      differing += qRed(c) != p[0] || qGreen(c) != p[1] || qBlue(c) != p[2];
+      ink += !is_white(c);
+    }
+  EXPECT_EQ(differing, 0) << "of " << shot.width() * shot.height() << " pixels";
+  EXPECT_GT(ink, 2000);
 }
 
 TEST_F(ViewGui, ARubberBandZoomsToItsRectangleAndTrajectoriesDrawMore) {
