@@ -1,6 +1,7 @@
 // The digitizer's real window driven by QTest events under Xvfb, on a synthetic image
 // sequence the test writes: clicks give the expected CSV, undo/redo and skip work, a killed
-// session resumes, and a grab of the window shows the overlay where the points are.
+// session resumes, a grab of the window shows the overlay where the points are, and the view
+// (VTK's Qt widget) shows exactly the picture it composed.
 #include <cmath>
 #include <csignal>
 #include <cstdlib>
@@ -16,6 +17,7 @@
 #include <QCursor>
 #include <QImage>
 #include <QTest>
+#include <QVTKOpenGLNativeWidget.h>
 
 #include <kinelab/error.hpp>
 
@@ -386,6 +388,36 @@ TEST(DigitizeGui, ScreenshotShowsTheOverlayWhereThePointsAre) {
   const QColor away = colour({180, 140});
   EXPECT_EQ(away.red(), away.green());
   EXPECT_LT(away.red(), 100);
+}
+
+// The frame view is VTK's Qt widget, and what it shows is the picture the view composed (the
+// camera picture at the zoom, the overlay by the CPU Context2D device) pixel for pixel: the
+// texture upload and the blit neither move, flip, scale nor blend it. Zoomed in on the hip
+// point so the camera picture is scaled and the overlay is in it.
+TEST(DigitizeGui, TheFrameViewIsVtksQtWidgetShowingItsPictureExactly) {
+  app();
+  kinelab::test::TempDir dir;
+  make_inputs(dir.path());
+  MainWindow w(options(dir.path()));
+  show(w);
+  ASSERT_NE(qobject_cast<QVTKOpenGLNativeWidget*>(w.frame_view()), nullptr);
+  const Eigen::Vector2d hip = click(w, 40, 30);
+  click(w, 120, 70);
+  w.frame_view()->zoom_on(hip, 2.0);
+  const QImage shot = w.frame_view()->grab().toImage();
+  const kinelab_draw::RgbImage& painted = w.frame_view()->painted();
+  ASSERT_EQ(painted.width_px, shot.width());
+  ASSERT_EQ(painted.height_px, shot.height());
+  long differing = 0;
+  for (int y = 0; y < shot.height(); ++y)
+    for (int x = 0; x < shot.width(); ++x) {
+      const unsigned char* p = painted.rgb.data() + (static_cast<std::size_t>(y) * static_cast<std::size_t>(painted.width_px) +
+                                                     static_cast<std::size_t>(x)) * 3;
+      const QRgb c = shot.pixel(x, y);
+      differing += qRed(c) != p[0] || qGreen(c) != p[1] || qBlue(c) != p[2];
+    }
+  EXPECT_EQ(differing, 0) << "of " << shot.width() * shot.height() << " pixels";
+  EXPECT_EQ(QColor(shot.pixel(w.frame_view()->image_to_widget(hip).toPoint())), QColor(0, 255, 255)) << "the hip's point";
 }
 
 }  // namespace
