@@ -54,7 +54,10 @@ void ImageSurface::copy_picture(Parts& p) {
   p.source->Bind(GL_READ_FRAMEBUFFER);
   p.source->AddColorAttachment(0, p.texture);
   p.source->ActivateReadBuffer(0);
-  glBlitFramebuffer(0, 0, p.width, p.height, 0, 0, p.width, p.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  // The frame is the widget's size in device pixels: the same as the picture's unless the
+  // screen scales (a HiDPI desktop), where the copy scales it up (nearest pixel).
+  const int* frame = p.window->GetSize();
+  glBlitFramebuffer(0, 0, p.width, p.height, 0, 0, frame[0], frame[1], GL_COLOR_BUFFER_BIT, GL_NEAREST);
   state->PopReadFramebufferBinding();
 }
 
