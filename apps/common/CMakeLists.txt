@@ -5,7 +5,7 @@
 find_package(Qt5 REQUIRED COMPONENTS Widgets)
 find_package(VTK REQUIRED COMPONENTS GUISupportQt RenderingOpenGL2 RenderingCore
   InteractionStyle CommonCore)
-add_library(kinelab_vtk_surface STATIC image_surface.cpp)
+add_library(kinelab_vtk_surface STATIC image_surface.cpp surface_check.cpp)
 set_target_properties(kinelab_vtk_surface PROPERTIES AUTOMOC ON)
 target_include_directories(kinelab_vtk_surface PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(kinelab_vtk_surface PUBLIC kinelab_render_draw Qt5::Widgets ${VTK_LIBRARIES}

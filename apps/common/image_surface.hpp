@@ -22,6 +22,14 @@ namespace kinelab_surface {
 /// QApplication is made.
 void use_surface_format();
 
+/// Whether the surface can draw: an OpenGL context can be made on Qt's platform (there is
+/// none with QT_QPA_PLATFORM=offscreen or minimal, where the widget would stay blank). Call
+/// after the QApplication is made.
+bool surface_available();
+
+/// The error to print when it cannot, naming what to do.
+const char* surface_unavailable_message();
+
 class ImageSurface : public QVTKOpenGLNativeWidget {
   Q_OBJECT
  public:

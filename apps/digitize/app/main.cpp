@@ -93,6 +93,10 @@ int main(int argc, char** argv) {
   }
   kinelab_surface::use_surface_format();  // VTK's OpenGL format, before the QApplication
   QApplication app(argc, argv);
+  if (!kinelab_surface::surface_available()) {
+    std::cerr << "kinelab digitize: error: " << kinelab_surface::surface_unavailable_message() << "\n";
+    return 2;
+  }
   try {
     kinelab_digitize::MainWindow window(options);
     if (start_frame > 0) window.go_to_frame(start_frame - 1);

@@ -135,6 +135,7 @@ int main(int argc, char** argv) {
                 "or write a picture without a window with --save FILE", 1);
   kinelab_surface::use_surface_format();  // VTK's OpenGL format, before the QApplication
   QApplication app(argc, argv);
+  if (!kinelab_surface::surface_available()) return fail(kinelab_surface::surface_unavailable_message(), 1);
   kinelab_view::MainWindow window;
   window.set_four_panes(!single);
   window.free_pane()->set_orbit(orbit);
