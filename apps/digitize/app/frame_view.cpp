@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include <QColor>
 #include <QMouseEvent>
 #include <QWheelEvent>
 
@@ -19,7 +20,8 @@ constexpr Rgb kPoint{0, 255, 255};       // placed points
 constexpr Rgb kCurrent{255, 0, 255};     // the current landmark's point
 constexpr Rgb kPrediction{0, 255, 0};    // the predicted point
 constexpr Rgb kTrajectory{255, 140, 0};  // a landmark's path over all frames
-constexpr Rgb kOutline{0, 0, 0};
+constexpr Rgb kOutline{0, 0, 0};         // the points' rim
+constexpr double kGrabRadiusPx = 8.0;    // a press this near a point (widget px) drags it
 
 // A model link's "#rrggbb" colour, or the stick colour.
 Rgb link_colour(const std::string& hex) {
@@ -27,7 +29,6 @@ Rgb link_colour(const std::string& hex) {
   if (hex.empty() || !c.isValid()) return kStick;
   return {static_cast<unsigned char>(c.red()), static_cast<unsigned char>(c.green()), static_cast<unsigned char>(c.blue())};
 }
-constexpr double kGrabRadiusPx = 8.0;   // a press this near a point (widget px) drags it
 
 }  // namespace
 

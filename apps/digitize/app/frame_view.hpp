@@ -5,10 +5,10 @@
 // device (overlay_item.hpp): the stick figure of the points of this frame (the body model's
 // links, clipped to the view with the SDK render library's region-code clipping), the
 // points, the current landmark's prediction, and in trajectory mode one landmark's path over
-// all frames. Zoom (wheel, keys) and pan (right
-// or middle drag) change only the view. A left click reports the image point; a left drag
-// that starts on a point moves that point: any landmark's point of this frame with the stick
-// figure, any frame's point of the current landmark with its trajectory.
+// all frames. Zoom (wheel, keys) and pan (right or middle drag) change only the view. A left
+// click reports the image point; a left drag that starts on a point moves that point: any
+// landmark's point of this frame with the stick figure, any frame's point of the current
+// landmark with its trajectory.
 
 #include <optional>
 #include <utility>

@@ -2,13 +2,13 @@
 // One pane of the viewer, on VTK's Qt widget (kinelab_surface::ImageSurface): the stick
 // figure of the shown frame laid out by the render library's Viewport (eq. 3, the zoom, the
 // pixel mapping and Cohen–Sutherland clipping the pipeline's pictures use, pane_content.hpp)
-// and painted by render.stick's Context2D item on the pipeline's CPU device (pane_item.hpp). A fixed plane (sagittal, frontal, transverse) or
-// the free view, which a left drag turns (φ across, θ up and down). A right drag (or a
-// shift + left drag) draws a rubber band and zooms to it; a click picks the link under the
-// mouse; a double click fits the whole trial again.
-#include <optional>
-
+// and painted by render.stick's Context2D item on the pipeline's CPU device (pane_item.hpp).
+// A fixed plane (sagittal, frontal, transverse) or the free view, which a left drag turns
+// (φ across, θ up and down). A right drag (or a shift + left drag) draws a rubber band and
+// zooms to it; a click picks the link under the mouse; a double click fits the whole trial
+// again.
 #include <memory>
+#include <optional>
 
 #include <QPoint>
 
