@@ -9,6 +9,7 @@
 #include <QApplication>
 #include <QTimer>
 
+#include "image_surface.hpp"
 #include "main_window.hpp"
 #include "orbit.hpp"
 #include "picture_saver.hpp"
@@ -132,7 +133,9 @@ int main(int argc, char** argv) {
   if (unset("DISPLAY") && unset("WAYLAND_DISPLAY") && unset("QT_QPA_PLATFORM"))
     return fail("the viewer needs a display (DISPLAY is not set): run it on a desktop or under xvfb-run, "
                 "or write a picture without a window with --save FILE", 1);
+  kinelab_surface::use_surface_format();  // VTK's OpenGL format, before the QApplication
   QApplication app(argc, argv);
+  if (!kinelab_surface::surface_available()) return fail(kinelab_surface::surface_unavailable_message(), 1);
   kinelab_view::MainWindow window;
   window.set_four_panes(!single);
   window.free_pane()->set_orbit(orbit);
