@@ -15,20 +15,6 @@
 #include "kinelab/host/trial_process.hpp"
 
 namespace kinelab::host {
-namespace {
-
-bool send_all(int fd, const std::string& text) {
-  std::size_t sent = 0;
-  while (sent < text.size()) {
-    const ssize_t n = ::send(fd, text.data() + sent, text.size() - sent, MSG_NOSIGNAL);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return false;
-    sent += static_cast<std::size_t>(n);
-  }
-  return true;
-}
-
-}  // namespace
 
 WorkerPool::WorkerPool(std::filesystem::path exe, std::size_t size) : exe_(std::move(exe)), size_(std::max<std::size_t>(1, size)) {}
 

@@ -25,6 +25,7 @@
 #include "plugin_reader.hpp"
 #include "session_file.hpp"
 #include "support/stock_plugin.hpp"
+#include "support/surface_pixels.hpp"
 #include "support/test_support.hpp"
 
 namespace {
@@ -408,15 +409,7 @@ TEST(DigitizeGui, TheFrameViewIsVtksQtWidgetShowingItsPictureExactly) {
   const kinelab_draw::RgbImage& painted = w.frame_view()->painted();
   ASSERT_EQ(painted.width_px, shot.width());
   ASSERT_EQ(painted.height_px, shot.height());
-  long differing = 0;
-  for (int y = 0; y < shot.height(); ++y)
-    for (int x = 0; x < shot.width(); ++x) {
-      const unsigned char* p = painted.rgb.data() + (static_cast<std::size_t>(y) * static_cast<std::size_t>(painted.width_px) +
-                                                     static_cast<std::size_t>(x)) * 3;
-      const QRgb c = shot.pixel(x, y);
-      differing += qRed(c) != p[0] || qGreen(c) != p[1] || qBlue(c) != p[2];
-    }
-  EXPECT_EQ(differing, 0) << "of " << shot.width() * shot.height() << " pixels";
+  EXPECT_EQ(kinelab::test::pixels_differing(shot, painted), 0) << "of " << shot.width() * shot.height() << " pixels";
   EXPECT_EQ(QColor(shot.pixel(w.frame_view()->image_to_widget(hip).toPoint())), QColor(0, 255, 255)) << "the hip's point";
 }
 

@@ -29,6 +29,7 @@
 #include "run_folder_fixture.hpp"
 #include "stick_pane.hpp"
 #include "support/stock_config.hpp"
+#include "support/surface_pixels.hpp"
 #include "support/test_support.hpp"
 
 namespace {
@@ -248,16 +249,10 @@ TEST_F(ViewGui, ThePaneIsVtksQtWidgetShowingTheCpuDevicesPictureExactly) {
   const kinelab_draw::RgbImage& painted = pane->painted();
   ASSERT_EQ(painted.width_px, shot.width());
   ASSERT_EQ(painted.height_px, shot.height());
-  long differing = 0, ink = 0;
+  long ink = 0;
   for (int y = 0; y < shot.height(); ++y)
-    for (int x = 0; x < shot.width(); ++x) {
-      const unsigned char* p = painted.rgb.data() + (static_cast<std::size_t>(y) * static_cast<std::size_t>(painted.width_px) +
-                                                     static_cast<std::size_t>(x)) * 3;
-      const QRgb c = shot.pixel(x, y);
-      differing += qRed(c) != p[0] || qGreen(c) != p[1] || qBlue(c) != p[2];
-      ink += !is_white(c);
-    }
-  EXPECT_EQ(differing, 0) << "of " << shot.width() * shot.height() << " pixels";
+    for (int x = 0; x < shot.width(); ++x) ink += !is_white(shot.pixel(x, y));
+  EXPECT_EQ(kinelab::test::pixels_differing(shot, painted), 0) << "of " << shot.width() * shot.height() << " pixels";
   EXPECT_GT(ink, 2000);
 }
 

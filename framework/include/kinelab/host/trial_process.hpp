@@ -20,6 +20,10 @@ std::filesystem::path own_executable();
 /// in its environment. Returns its pid; throws kinelab::Error when it cannot start.
 pid_t spawn_worker(const std::filesystem::path& exe, const std::vector<std::string>& args, int channel);
 
+/// Sends all of `text` on the socket between the batch and a worker (retrying short sends
+/// and EINTR; no SIGPIPE when the other end is gone); false when it cannot.
+bool send_all(int fd, const std::string& text);
+
 /// "exit 1", "killed by SIGSEGV" for a waitpid status.
 std::string describe_wait_status(int status);
 
