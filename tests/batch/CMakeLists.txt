@@ -6,14 +6,14 @@ kinelab_add_test(batch_units_test SOURCES batch_units_test.cpp LIBRARIES kinelab
 add_test(NAME batch_resume_200_trials
          COMMAND ${KINELAB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/batch_resume_test.py $<TARGET_FILE:kinelab>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(batch_resume_200_trials PROPERTIES TIMEOUT 900 LABELS "batch;long")
+set_tests_properties(batch_resume_200_trials PROPERTIES TIMEOUT 900 COST 20 LABELS "batch;long")
 
 # A real Slurm (slurmctld + slurmd on localhost, started and stopped by the script): a job
 # array of 4 shards, merged, equals one local run. About 1 minute; needs root, slurm-wlm, munge.
 add_test(NAME batch_slurm_array
          COMMAND ${KINELAB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/slurm_array_test.py $<TARGET_FILE:kinelab>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(batch_slurm_array PROPERTIES TIMEOUT 600 LABELS "batch;long;slurm")
+set_tests_properties(batch_slurm_array PROPERTIES TIMEOUT 600 COST 20 LABELS "batch;long;slurm")
 
 # A plugin that crashes (SIGSEGV) in one trial takes down that trial only. A few seconds.
 kinelab_add_plugin(batch_fixture_crash SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/crash_plugin.cpp
