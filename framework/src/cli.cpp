@@ -345,9 +345,8 @@ int cmd_run(const Args& a, PluginRegistry& registry) {
   std::unique_ptr<OutputFolder> out;
   try {
     out = std::make_unique<OutputFolder>(out_dir, pipeline->input_files);
-    for (const auto& input : pipeline->input_files)
-      if (std::filesystem::weakly_canonical(input).parent_path() == out->dir() &&
-          std::filesystem::weakly_canonical(input).filename() == "run.json")
+    for (const auto& input : out->inputs())  // their links resolved
+      if (input.parent_path() == out->dir() && input.filename() == "run.json")
         throw Error("refusing to use " + out->dir().string() + " as the output folder: its run.json is an input of this run");
   } catch (const std::exception& e) {
     std::cerr << "kinelab: error: " << e.what() << "\n";

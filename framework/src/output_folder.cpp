@@ -145,6 +145,24 @@ void OutputFolder::sweep_stale_temp_files() {
     if (std::filesystem::remove(file, ec)) stale_removed_.push_back(std::filesystem::relative(file, dir_, ec));
 }
 
+std::filesystem::path OutputFolder::folder_inside(const std::filesystem::path& rel, std::error_code& ec) const {
+  // dir_ is canonical, so only the parts of the name below it can be links: look at those
+  // (none for a file at the top) instead of resolving the whole path from the root, which
+  // costs a readlink per component for every file a run writes. The first part that does
+  // not exist ends the walk: what follows it will be made as real folders.
+  auto folder = dir_;
+  for (const auto& part : rel.parent_path()) {
+    if (part == "." || part.empty()) continue;
+    const auto next = folder / part;
+    const auto status = std::filesystem::symlink_status(next, ec);
+    if (std::filesystem::is_symlink(status)) return std::filesystem::weakly_canonical((dir_ / rel).parent_path(), ec);
+    ec.clear();
+    folder = next;
+    if (!std::filesystem::exists(status)) break;
+  }
+  return (dir_ / rel).parent_path().lexically_normal();
+}
+
 std::filesystem::path OutputFolder::target_for(const std::string& relative_name) const {
   const std::filesystem::path rel(relative_name);
   if (relative_name.empty() || rel.is_absolute())
@@ -154,7 +172,7 @@ std::filesystem::path OutputFolder::target_for(const std::string& relative_name)
   // The folder that will hold the file, its symbolic links resolved, must be inside the
   // output folder: a link planted there (out/sub -> /elsewhere) must not carry a write out.
   std::error_code ec;
-  const auto folder = std::filesystem::weakly_canonical((dir_ / rel).parent_path(), ec);
+  const auto folder = folder_inside(rel, ec);
   const auto inside = folder.lexically_relative(dir_);
   if (ec || inside.empty() || *inside.begin() == "..")
     throw Error("refusing to write '" + relative_name + "': " + (dir_ / rel).parent_path().string() +
@@ -348,7 +366,8 @@ OutputFolder::~OutputFolder() {
 std::filesystem::path OutputFolder::record(const std::filesystem::path& target, const std::string& stage,
                                            const std::string& description, std::string sha256) {
   std::error_code ec;
-  ArtifactRecord rec{std::filesystem::relative(target, dir_), stage, description,
+  // target comes from target_for: a lexically normal path inside the canonical dir_.
+  ArtifactRecord rec{target.lexically_relative(dir_), stage, description,
                      std::filesystem::file_size(target, ec), std::move(sha256)};
   std::lock_guard lock(mutex_);
   // Writing the same name twice replaces the earlier record.

@@ -216,6 +216,31 @@ TEST(HostOutputFolder, SymbolicLinkPlantedInTheFolderCannotCarryAWriteOut) {
   EXPECT_EQ(out.write("real/table.csv", "s", "d", [](std::ostream& s) { s << "x"; }), real_out / "real" / "table.csv");
 }
 
+TEST(HostOutputFolder, LinksDeeperInTheNameAreResolvedAndRecordedNamesAreNormal) {
+  // The folder check looks only at the parts of a name below the (canonical) output folder:
+  // a link two levels down is still seen, one that stays inside is followed, and "." parts
+  // or a folder made by the write itself give the plain relative name in the record.
+  TempDir dir;
+  std::filesystem::create_directories(dir / "elsewhere");
+  std::filesystem::create_directories(dir / "out" / "real" / "inner");
+  std::filesystem::create_directory_symlink(dir / "elsewhere", dir / "out" / "real" / "away");
+  std::filesystem::create_directory_symlink(dir / "out" / "real" / "inner", dir / "out" / "alias");
+  OutputFolder out(dir / "out", {});
+  const auto real_out = std::filesystem::canonical(dir / "out");
+  EXPECT_EQ(error_of(out, "real/away/x.csv"),
+            "refusing to write 'real/away/x.csv': " + (real_out / "real" / "away").string() +
+                " leads out of the output folder " + real_out.string() + " (a symbolic link?); remove the link");
+  EXPECT_EQ(error_of(out, "real/away/new/x.csv").rfind("refusing to write 'real/away/new/x.csv': ", 0), 0u);
+  auto text = [](std::ostream& s) { s << "x"; };
+  EXPECT_EQ(out.write("alias/a.csv", "s", "d", text), real_out / "real" / "inner" / "a.csv");
+  EXPECT_EQ(out.write("./real/./b.csv", "s", "d", text), real_out / "real" / "b.csv");
+  EXPECT_EQ(out.write("made/here/c.csv", "s", "d", text), real_out / "made" / "here" / "c.csv");
+  std::vector<std::string> recorded;
+  for (const auto& a : out.artifacts()) recorded.push_back(a.path.string());
+  EXPECT_EQ(recorded, (std::vector<std::string>{"real/inner/a.csv", "real/b.csv", "made/here/c.csv"}));
+  EXPECT_EQ(th::files_under(dir / "elsewhere"), std::vector<std::string>{});
+}
+
 TEST(HostOutputFolder, TemporaryFileIsNeverOpenedThroughASymbolicLink) {
   // HashingFileBuf opens with O_NOFOLLOW: a link planted under a temporary name is refused.
   TempDir dir;

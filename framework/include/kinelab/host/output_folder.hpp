@@ -46,6 +46,8 @@ class OutputFolder {
   OutputFolder& operator=(const OutputFolder&) = delete;
 
   const std::filesystem::path& dir() const { return dir_; }
+  /// The run's input files, their symbolic links resolved (as given to the constructor).
+  const std::vector<std::filesystem::path>& inputs() const { return inputs_; }
   /// The stale temporary files the constructor removed, relative to dir().
   const std::vector<std::filesystem::path>& stale_temp_files_removed() const { return stale_removed_; }
 
@@ -81,6 +83,8 @@ class OutputFolder {
 
  private:
   std::filesystem::path target_for(const std::string& relative_name) const;
+  /// The folder of `rel` inside dir_, its symbolic links resolved (ec set when that fails).
+  std::filesystem::path folder_inside(const std::filesystem::path& rel, std::error_code& ec) const;
   void sweep_stale_temp_files();
   /// A finished temporary file and where it goes.
   struct Finished {
