@@ -77,18 +77,16 @@ BackgroundFingerprint::BackgroundFingerprint(const ValidatedPipeline& pipeline, 
   set_policy(thread_, SCHED_IDLE);
 }
 
-BackgroundFingerprint::~BackgroundFingerprint() {
-  if (thread_.joinable()) {
-    set_policy(thread_, SCHED_OTHER);
-    thread_.join();
-  }
+BackgroundFingerprint::~BackgroundFingerprint() { finish(); }
+
+void BackgroundFingerprint::finish() {
+  if (!thread_.joinable()) return;
+  set_policy(thread_, SCHED_OTHER);  // waited for now: not starved by a busy machine
+  thread_.join();
 }
 
 RunFingerprint BackgroundFingerprint::get() {
-  if (thread_.joinable()) {
-    set_policy(thread_, SCHED_OTHER);
-    thread_.join();
-  }
+  finish();
   return result_.get();
 }
 

@@ -60,6 +60,8 @@ class BackgroundFingerprint {
   RunFingerprint get();
 
  private:
+  /// Raises the thread to the normal priority and joins it (once).
+  void finish();
   std::promise<RunFingerprint> promise_;
   std::future<RunFingerprint> result_;
   std::thread thread_;
