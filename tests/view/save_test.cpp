@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <QApplication>
 #include <QImage>
@@ -253,6 +254,34 @@ TEST_F(ViewSave, TheCommandLinesSaveDrawsTheFourPanesFittedToTheTrial) {
   for (int y = 0; y < saved.height(); ++y)
     for (int x = 0; x < saved.width(); ++x) highlight += near_colour(saved.pixel(x, y), 0x00, 0xc0, 0xc0, 12);
   EXPECT_GT(highlight, 150) << "the picked links highlighted";
+}
+
+TEST_F(ViewSave, WithoutADisplayTheSaveStartsAVirtualOneAndDrawsTheSamePicture) {
+  // The test runs under xvfb-run: DISPLAY emptied, the viewer must start an Xvfb of its own.
+  const fs::path with = dir_->path() / "with_display.png", without = dir_->path() / "without_display.png";
+  const std::vector<std::string> args = {"view", "--frame", "20", "--save"};
+  auto command = [&](const fs::path& png) {
+    auto a = args;
+    a.push_back(png.string());
+    a.push_back(run_dir().string());
+    return a;
+  };
+  const auto shown = kinelab::test::run_kinelab(command(with));
+  ASSERT_EQ(shown.exit_code, 0) << shown.err;
+  const auto headless = kinelab::test::run_kinelab(command(without), {"DISPLAY=", "WAYLAND_DISPLAY=", "XAUTHORITY="});
+  ASSERT_EQ(headless.exit_code, 0) << headless.err;
+  EXPECT_NE(headless.out.find("wrote " + without.string()), std::string::npos) << headless.out;
+  const QImage a(QString::fromStdString(with.string())), b(QString::fromStdString(without.string()));
+  ASSERT_FALSE(a.isNull());
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_EQ(differing_pixels(a, b, 2), 0);  // the same renderer on the same kind of server
+  // Without DISPLAY and without Xvfb on PATH: an error that says what to do, no picture.
+  const fs::path none = dir_->path() / "no_server.png";
+  const auto refused = kinelab::test::run_kinelab(command(none), {"DISPLAY=", "WAYLAND_DISPLAY=", "PATH=/nonexistent"});
+  EXPECT_EQ(refused.exit_code, 1) << refused.err;
+  EXPECT_NE(refused.err.find("there is no Xvfb on PATH"), std::string::npos) << refused.err;
+  EXPECT_NE(refused.err.find("install Xvfb"), std::string::npos) << refused.err;
+  EXPECT_FALSE(fs::exists(none));
 }
 
 TEST_F(ViewSave, TheFreeViewAloneIsRenderSticksPictureWithThePathsAndTheHighlight) {

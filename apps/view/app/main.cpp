@@ -3,11 +3,14 @@
 #include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <string>
 
 #include <QApplication>
 #include <QTimer>
+
+#include "kinelab/host/display.hpp"
 
 #include "image_surface.hpp"
 #include "main_window.hpp"
@@ -29,7 +32,8 @@ constexpr const char* kUsage =
     "  --phi, --theta  the free view's viewpoint, degrees (paper eqs 1-3)\n"
     "  --frame N     the frame shown first (0-based row)\n"
     "  --save FILE   write the picture at that frame as the pipeline draws it (four panes: render.four_pane;\n"
-    "                --single: render.stick), with --trajectories and --pick, and exit\n"
+    "                --single: render.stick), with --trajectories and --pick, and exit; needs no display\n"
+    "                (without DISPLAY it starts a private Xvfb, as `kinelab run` does)\n"
     "  --pick A-B,C-D  pick two links (landmark pairs) as if clicked, to show their angle\n"
     "  --screenshot FILE.png  show the window, save a picture of it, and exit (docs/images)\n";
 
@@ -111,6 +115,16 @@ int main(int argc, char** argv) {
       if (!pick.empty()) {
         const auto [a, b] = kinelab_view::links_by_names(scene, pick);
         for (const auto i : {a, b}) saved.highlight.emplace_back(scene.links[i].from_name, scene.links[i].to_name);
+      }
+      // render.stick and render.four_pane draw with VTK, which needs an X server: without
+      // one, a private Xvfb for the save, as `kinelab run` starts for its render stages.
+      std::unique_ptr<kinelab::host::VirtualDisplay> display;
+      if (!kinelab::host::x_display_available()) {
+        const auto xvfb = kinelab::host::find_in_path("Xvfb");
+        if (!xvfb)
+          return fail("--save draws with VTK, which needs an X server: DISPLAY is unset and there is no Xvfb on "
+                      "PATH; " + kinelab::host::virtual_display_advice(), 1);
+        display = kinelab::host::VirtualDisplay::start(*xvfb);  // throws, naming what failed
       }
       kinelab_view::save_view_picture(scene, saved, save);
       std::cout << "wrote " << save.string() << "\n";
