@@ -64,6 +64,7 @@ ControlPoints read_control_points(const std::filesystem::path& file, double unit
     cp.names.push_back(name);
   }
   if (t.rows == 0) throw DataError(t.source + ": no control points (the file has a header only)");
+  cp.last_row = t.where(t.rows - 1);
   return cp;
 }
 
@@ -99,6 +100,7 @@ ImagePoints read_image_points(const std::filesystem::path& file, const ControlPo
     ip.uv_px(1, it->second) = v;
     ++ip.digitised;
   }
+  if (t.rows > 0) ip.last_row = t.where(t.rows - 1);
   return ip;
 }
 

@@ -12,6 +12,7 @@ namespace kinelab_calibrate_dlt {
 /// The control points, in metres.
 struct ControlPoints {
   std::string source;              ///< file name for messages
+  std::string last_row;            ///< "file:line" of the last row (for the cut-line warning)
   std::vector<std::string> names;  ///< point names, file order
   Eigen::Matrix3Xd xyz_m;          ///< 3 × points, metres
 };
@@ -25,6 +26,7 @@ ControlPoints read_control_points(const std::filesystem::path& file, double unit
 /// One camera's image points, aligned with the control points.
 struct ImagePoints {
   std::string source;      ///< file name for messages
+  std::string last_row;    ///< "file:line" of the last row; empty for a header only
   Eigen::Matrix2Xd uv_px;  ///< 2 × control points; NaN where this view lacks the point
   int digitised = 0;       ///< columns that are not NaN
 };

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include <kinelab/io/calibration_file.hpp>
+#include <kinelab/io/line_end_check.hpp>
 #include <kinelab/kinelab.hpp>
 
 #include "calibration_points_csv.hpp"
@@ -34,10 +35,14 @@ class CalibrateDltStage final : public kinelab::Stage {
 
   kinelab::Outputs run(const kinelab::Inputs&, kinelab::StageContext& ctx) override {
     const cal::ControlPoints control = cal::read_control_points(control_, units_per_metre_);
+    // A cut last row (no line end) is read as it stands, with the warning the point readers give.
+    if (auto cut = kinelab::io::unterminated_last_line(control_, control.last_row)) ctx.log().warn(*cut);
     std::vector<cal::CameraInput> cameras;
     for (const auto& [name, file] : images_) {
       cameras.push_back({name, cal::read_image_points(file, control)});
       const auto& ip = cameras.back().image;
+      if (!ip.last_row.empty())
+        if (auto cut = kinelab::io::unterminated_last_line(file, ip.last_row)) ctx.log().warn(*cut);
       if (ip.digitised < static_cast<int>(control.names.size()))
         ctx.log().info("camera '" + name + "': " + std::to_string(ip.digitised) + " of " +
                        std::to_string(control.names.size()) +
