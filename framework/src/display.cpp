@@ -212,6 +212,18 @@ std::string virtual_display_advice() {
          "xvfb xauth) and kinelab starts one itself";
 }
 
+std::unique_ptr<VirtualDisplay> virtual_display_unless_x(const std::string& needs) {
+  if (x_display_available()) return nullptr;
+  const auto xvfb = find_in_path("Xvfb");
+  if (!xvfb)
+    throw std::runtime_error(needs + " need a display, there is none and no Xvfb on PATH: " + virtual_display_advice());
+  try {
+    return VirtualDisplay::start(*xvfb);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(std::string(e.what()) + "; or " + virtual_display_advice());
+  }
+}
+
 std::unique_ptr<VirtualDisplay> VirtualDisplay::start(const std::filesystem::path& xvfb,
                                                       std::chrono::milliseconds timeout) {
   std::unique_ptr<VirtualDisplay> d(new VirtualDisplay());
@@ -300,6 +312,7 @@ std::unique_ptr<VirtualDisplay> VirtualDisplay::start(const std::filesystem::pat
   d->connection_ = hold_connection(number, secret, why);
   if (d->connection_ < 0) fail("Xvfb on :" + number + ": " + why);
   d->name_ = ":" + number;
+  d->xvfb_ = xvfb;
   d->old_display_ = env("DISPLAY");
   d->old_xauthority_ = env("XAUTHORITY");
   ::setenv("DISPLAY", d->name_.c_str(), 1);

@@ -129,16 +129,15 @@ std::string provide_display(const ValidatedPipeline& pipeline, std::unique_ptr<V
   std::string ids;
   for (const auto& vs : pipeline.stages)
     if (vs.plugin->info().needs_display) ids += (ids.empty() ? "'" : ", '") + vs.config->id + "'";
-  if (ids.empty() || x_display_available()) return {};
-  const auto xvfb = find_in_path("Xvfb");
-  if (!xvfb) return "stages " + ids + " need a display, there is none and no Xvfb on PATH: " + virtual_display_advice();
+  if (ids.empty()) return {};
   try {
-    display = VirtualDisplay::start(*xvfb);
+    display = virtual_display_unless_x("stages " + ids);
   } catch (const std::exception& e) {
-    return std::string(e.what()) + "; or " + virtual_display_advice();
+    return e.what();
   }
-  log.info("no display: started a virtual display {} ({}, pid {}) for {}", display->name(), xvfb->string(),
-           display->pid(), ids);
+  if (display)
+    log.info("no display: started a virtual display {} ({}, pid {}) for {}", display->name(),
+             display->executable().string(), display->pid(), ids);
   return {};
 }
 

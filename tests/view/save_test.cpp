@@ -279,7 +279,9 @@ TEST_F(ViewSave, WithoutADisplayTheSaveStartsAVirtualOneAndDrawsTheSamePicture) 
   const fs::path none = dir_->path() / "no_server.png";
   const auto refused = kinelab::test::run_kinelab(command(none), {"DISPLAY=", "WAYLAND_DISPLAY=", "PATH=/nonexistent"});
   EXPECT_EQ(refused.exit_code, 1) << refused.err;
-  EXPECT_NE(refused.err.find("there is no Xvfb on PATH"), std::string::npos) << refused.err;
+  EXPECT_NE(refused.err.find("--save's renderers (VTK) need a display, there is none and no Xvfb on PATH: "),
+            std::string::npos)
+      << refused.err;
   EXPECT_NE(refused.err.find("install Xvfb"), std::string::npos) << refused.err;
   EXPECT_FALSE(fs::exists(none));
 }

@@ -3,7 +3,6 @@
 #include <cstring>
 #include <filesystem>
 #include <iostream>
-#include <memory>
 #include <optional>
 #include <string>
 
@@ -117,15 +116,9 @@ int main(int argc, char** argv) {
         for (const auto i : {a, b}) saved.highlight.emplace_back(scene.links[i].from_name, scene.links[i].to_name);
       }
       // render.stick and render.four_pane draw with VTK, which needs an X server: without
-      // one, a private Xvfb for the save, as `kinelab run` starts for its render stages.
-      std::unique_ptr<kinelab::host::VirtualDisplay> display;
-      if (!kinelab::host::x_display_available()) {
-        const auto xvfb = kinelab::host::find_in_path("Xvfb");
-        if (!xvfb)
-          return fail("--save draws with VTK, which needs an X server: DISPLAY is unset and there is no Xvfb on "
-                      "PATH; " + kinelab::host::virtual_display_advice(), 1);
-        display = kinelab::host::VirtualDisplay::start(*xvfb);  // throws, naming what failed
-      }
+      // one, a private Xvfb for the save, as `kinelab run` starts for its render stages
+      // (throws, saying what to install, when there is no Xvfb).
+      const auto display = kinelab::host::virtual_display_unless_x("--save's renderers (VTK)");
       kinelab_view::save_view_picture(scene, saved, save);
       std::cout << "wrote " << save.string() << "\n";
       return 0;

@@ -50,15 +50,24 @@ class VirtualDisplay {
   /// ":N", the value DISPLAY has while this lives.
   const std::string& name() const { return name_; }
   pid_t pid() const { return pid_; }
+  /// The Xvfb executable it was started from.
+  const std::filesystem::path& executable() const { return xvfb_; }
 
  private:
   VirtualDisplay() = default;
   pid_t pid_ = -1;
   int connection_ = -1;  // the X connection this process holds (see above)
   std::string name_;
+  std::filesystem::path xvfb_;
   std::filesystem::path dir_;  // private folder of the cookie file and Xvfb's stderr
   std::optional<std::string> old_display_, old_xauthority_;
 };
+
+/// A virtual display for `needs` (e.g. "stages 'draw'", the subject of "need a display") when
+/// this process has no X display: nullptr when DISPLAY is set, else a started VirtualDisplay.
+/// Throws std::runtime_error saying what to do: "<needs> need a display, there is none and no
+/// Xvfb on PATH: ..." or why Xvfb did not start, "; or ..." (virtual_display_advice).
+std::unique_ptr<VirtualDisplay> virtual_display_unless_x(const std::string& needs);
 
 /// Async-signal-safe: sends SIGKILL to the running VirtualDisplay's server, if any (for a
 /// signal handler that is about to _exit).
