@@ -6,11 +6,17 @@ and the host's own cost per trial, on synthetic trials of configs/hurdling_seaso
          without batch; every trial pays a process start, a plugin scan, library loads)
   j1     kinelab batch --jobs 1 --force
   j2     kinelab batch --jobs 2 --force
+  j3     kinelab batch --jobs 3 --force (more workers than the 2 cores of the project's
+         machine: it shows whether the machine has anything left that two jobs do not use)
 A batch runs its trials in long-lived trial workers (docs/batch.md#trial-workers): one
 process per job that starts, scans the plugins and loads their libraries once and then
 runs trial after trial in-process, through the code of `kinelab run`.
 Figures (medians over the repetitions):
-  trials/s of j1 and j2 and their ratio (target: j2 >= 1.8 x j1);
+  trials/s of j1 and j2 and their ratio (target: j2 >= 1.8 x j1), and of j3;
+  the machine during j1, j2, j3: cores busy in user code and in the kernel, idle, and
+    waiting for I/O, from /proc/stat before and after each run (every process and
+    kernel thread, not only kinelab's), so a ratio can be told apart from a machine that
+    is full (j3 no faster than j2) or one that waits (idle cores left during j2);
   HOST COST (the issue's "host's own cost per trial", target < 5 % of a stock trial): the
     CPU time (user + system) of the batch process alone, its workers not counted
     (perf stat --no-inherit over a batch -j1), per trial, as a percentage of a stock
@@ -81,14 +87,28 @@ def loop_run(kinelab, rows, out):
     return time.perf_counter() - t0, walls, stages, children_cpu() - c0
 
 
+def machine_ticks():
+    """The machine's CPU time so far from /proc/stat's first line, in clock ticks: (busy in
+    user code, busy in the kernel (system, interrupts), idle, waiting for I/O)."""
+    f = [int(x) for x in open("/proc/stat").readline().split()[1:8]]
+    user, nice, system, idle, iowait, irq, softirq = f
+    return user + nice, system + irq + softirq, idle, iowait
+
+
 def batch_run(kinelab, trials, out, jobs):
     c0 = children_cpu()
+    m0 = machine_ticks()
     t0 = time.perf_counter()
     subprocess.run([kinelab, "batch", CONFIG, "--trials", trials, "--out", out, "--jobs", str(jobs), "--force", "--quiet"],
                    check=True)
     wall = time.perf_counter() - t0
+    m1 = machine_ticks()
+    hz = os.sysconf("SC_CLK_TCK")
+    # Cores of the whole machine (every process and kernel thread) in each state, on average.
+    cores = tuple((b - a) / hz / wall for a, b in zip(m0, m1))
     rec = json.load(open(os.path.join(out, "batch.json")))
-    return wall, [t["wall_s"] for t in rec["trials"]], [t["stages_s"] for t in rec["trials"]], children_cpu() - c0
+    return (wall, [t["wall_s"] for t in rec["trials"]], [t["stages_s"] for t in rec["trials"]], children_cpu() - c0,
+            cores)
 
 
 def check_only(kinelab, trials, out, n):
@@ -132,7 +152,7 @@ def main():
         trials = os.path.join(data, "trials.csv")
         rows = read_rows(trials)
         n = len(rows)
-        res = {"loop": [], "j1": [], "j2": []}
+        res = {"loop": [], "j1": [], "j2": [], "j3": []}
         checks, owns = [], []
         for r in range(a.repeat):
             checks.append(check_only(a.kinelab, trials, os.path.join(tmp, "check"), n))
@@ -142,8 +162,9 @@ def main():
             res["loop"].append(loop_run(a.kinelab, rows, os.path.join(tmp, "loop")))
             res["j1"].append(batch_run(a.kinelab, trials, os.path.join(tmp, "j1"), 1))
             res["j2"].append(batch_run(a.kinelab, trials, os.path.join(tmp, "j2"), 2))
+            res["j3"].append(batch_run(a.kinelab, trials, os.path.join(tmp, "j3"), 3))
             print(f"repetition {r + 1}: loop {res['loop'][-1][0]:.2f} s, batch -j1 {res['j1'][-1][0]:.2f} s, "
-                  f"batch -j2 {res['j2'][-1][0]:.2f} s for {n} trials", flush=True)
+                  f"batch -j2 {res['j2'][-1][0]:.2f} s, batch -j3 {res['j3'][-1][0]:.2f} s for {n} trials", flush=True)
         med = {k: statistics.median(x[0] for x in v) for k, v in res.items()}
         trial_wall = statistics.median(statistics.mean(x[1]) for x in res["loop"])
         stage_sum = statistics.median(statistics.mean(x[2]) for x in res["loop"])
@@ -160,6 +181,13 @@ def main():
         print(f"  batch --jobs 1      : {n / med['j1']:.2f} trials/s")
         print(f"  batch --jobs 2      : {n / med['j2']:.2f} trials/s")
         print(f"  ratio 2 jobs / 1 job: {med['j1'] / med['j2']:.2f} (target >= 1.8)")
+        print(f"  batch --jobs 3      : {n / med['j3']:.2f} trials/s = {med['j1'] / med['j3']:.2f} x one job (more workers"
+              " than cores: if it is no faster than 2 jobs, the machine has no more to give)")
+        ncpu = os.cpu_count()
+        for k in ("j1", "j2", "j3"):
+            c = [statistics.median(x[4][i] for x in res[k]) for i in range(4)]
+            print(f"  machine during -{k}  : of {ncpu} cores, {c[0]:.2f} busy in user code, {c[1]:.2f} in the kernel,"
+                  f" {c[2]:.2f} idle, {c[3]:.2f} waiting for I/O (/proc/stat, every process and kernel thread)")
         if owns:
             own = statistics.median(owns)
             print(f"  HOST COST (CPU)     : {own * 1000:.2f} ms per trial = {100 * own / cpu['loop']:.1f} % of a stock"

@@ -25,7 +25,8 @@ Two variants, both by default (--variant): the project's capture (e2e.yaml: deci
 the residual file) and a lab-like one (e2e_lab.yaml: the same cameras, decimals 6, no
 residual file; the peer writes '%.6f' and no residual file). Prints a machine line first
 (CPU model, cores, the kernel's THP mode, kernel release, the triangulation kernel's
-instruction set from bench_e2e_probe) and, per variant, the load average, wall, CPU, user
+instruction set and the system time that first touching 100 MiB of fresh memory costs,
+right after a free and after 3 s idle, both from bench_e2e_probe) and, per variant, the load average, wall, CPU, user
 and system time, minor page faults and peak RSS of both sides (medians), and issue 9's
 targets as met/MISSED (a miss does not fail the run): wall ratio >= 20x, CPU ratio >= 10x,
 kinelab's system time < 10 % of its CPU time, < 5 000 minor faults, peak RSS < 3x data.
@@ -227,6 +228,26 @@ def instruction_set(probe):
     return subprocess.run([str(probe)], check=True, capture_output=True, text=True).stdout.strip()
 
 
+FRESH_MEMORY_MIB = 100
+
+
+def fresh_memory_cost(probe):
+    """What first touching 100 MiB of fresh memory costs in system time on this machine,
+    from `bench_e2e_probe --fresh-memory 100` (about 10 s): right after another process freed
+    as much, and after 3 s of idleness, when a virtual machine with free page reporting has
+    handed the freed memory back to its hypervisor (docs/benchmarks.md, "System time on this
+    VM"). Part of the machine line: kinelab's system share depends on it more than on the
+    CPU."""
+    if probe is None or not os.access(probe, os.X_OK):
+        return "not measured (no --probe binary)"
+    r = subprocess.run([str(probe), "--fresh-memory", str(FRESH_MEMORY_MIB)], capture_output=True, text=True)
+    f = dict(kv.split("=", 1) for kv in r.stdout.split()) if r.returncode == 0 else {}
+    if not {"fresh", "idle", "reporting"} <= f.keys():
+        return f"not measured ({r.stderr.strip() or 'the probe printed no figures'})"
+    return (f"first touch of {FRESH_MEMORY_MIB} MiB costs {f['fresh']} ms of system time right after a free, "
+            f"{f['idle']} ms after 3 s idle (free page reporting {f['reporting']})")
+
+
 # The two captures of issue 9: the project's (export with 9 decimals and the residual file)
 # and a lab-like one (the same cameras, 6 decimals, no residual file). `reference_limit_m`:
 # kinelab vs the numpy DLT least squares on the same steps, to rounding (REFERENCE_LIMIT_M),
@@ -370,7 +391,7 @@ def main():
                        check=True)
         params = json.loads((capture / "capture.json").read_text())
         machine = (f"{cpu_model()}, {os.cpu_count()} cores, THP {thp_mode()}, kernel {platform.release()}, "
-                   f"triangulation kernel {instruction_set(probe)}")
+                   f"triangulation kernel {instruction_set(probe)}; fresh memory: {fresh_memory_cost(probe)}")
         print(f"machine: {machine}", flush=True)
         missed = []
         for name in (("project", "lab") if args.variant == "both" else (args.variant,)):
