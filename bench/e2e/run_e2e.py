@@ -35,6 +35,12 @@ Builds nothing: pass the kinelab binary (`cmake --build BUILD --target bench_e2e
 
 Usage: /usr/bin/python3 bench/e2e/run_e2e.py --kinelab BUILD/bin/kinelab [--probe BUILD/bin/bench_e2e_probe]
            [--work DIR] [--repeat 3] [--frames-a 40000] [--threads N] [--variant project|lab|both]
+           [--idle-start 3]
+
+After each repetition kinelab runs once more after --idle-start seconds of idleness (default
+3; 0: not), into its own folder; the medians of those runs are printed beside the targets
+(not part of them): on a virtual machine that hands freed memory back to its hypervisor,
+kinelab's system time depends on when it starts, and this line shows by how much.
 """
 
 import argparse
@@ -269,6 +275,7 @@ def run_variant(name, variant, args, kinelab, work, capture, params, env, machin
                       + params["base"]["samples"] * landmarks * 3)
     runs = {"kinelab": [], "python": []}
     steps = {"kinelab": [], "python": []}
+    idle_runs = []
     load_before = os.getloadavg()[0]
     for i in range(args.repeat):
         for who in ("kinelab", "python"):
@@ -286,6 +293,21 @@ def run_variant(name, variant, args, kinelab, work, capture, params, env, machin
             print(f"{name} run {i + 1}/{args.repeat} {who:8s} wall {run['wall']:7.3f} s  user {run['user']:6.3f} s  "
                   f"system {run['system']:6.3f} s  minor faults {run['minor_faults']:7d}  "
                   f"peak RSS {run['rss'] / 1e6:7.1f} MB", flush=True)
+        if args.idle_start > 0:
+            # The same kinelab run once more, after the machine sat idle: on a virtual machine
+            # with free page reporting the memory the peer freed is the hypervisor's again by
+            # then, and kinelab pays for it page by page (docs/benchmarks.md, "System time on
+            # this VM"). Reported beside the targets, not part of them.
+            out = work / f"{name}_kinelab_idle_out"
+            shutil.rmtree(out, ignore_errors=True)
+            time.sleep(args.idle_start)
+            cmd = [str(kinelab), "run", str(capture / variant["yaml"]), "--out", str(out)]
+            if args.threads:
+                cmd += ["--threads", str(args.threads)]
+            run = timed(cmd, work / f"{name}_kinelab_idle_{i + 1}.log", env)
+            idle_runs.append(run)
+            print(f"{name} run {i + 1}/{args.repeat} kinelab, started after {args.idle_start:g} s idle: wall "
+                  f"{run['wall']:7.3f} s  user {run['user']:6.3f} s  system {run['system']:6.3f} s", flush=True)
     load_after = os.getloadavg()[0]
 
     cmp = compare(work / f"{name}_kinelab_out", work / f"{name}_python_out", capture, params, variant["residuals"])
@@ -317,6 +339,11 @@ def run_variant(name, variant, args, kinelab, work, capture, params, env, machin
     rest_k = t_k - statistics.median(sum(x) for x in steps["kinelab"])
     rest_p = t_p - statistics.median(sum(x) for x in steps["python"])
     print(f"  {'start-up, exit':20s}{rest_k:10.3f}{rest_p:10.3f}   (wall minus the steps; python: imports)")
+    if idle_runs:
+        idle = {key: statistics.median(r[key] for r in idle_runs) for key in ("wall", "cpu", "user", "system")}
+        print(f"  kinelab started after {args.idle_start:g} s idle instead of right after the peer (not a target): wall "
+              f"{idle['wall']:.3f} s, CPU {idle['cpu']:.3f} s (user {idle['user']:.3f} + system {idle['system']:.3f}), "
+              f"system share {100 * idle['system'] / idle['cpu']:.1f} %")
     targets = [
         (f"speed ratio python / kinelab (wall): {ratio:.1f}x", ratio >= SPEED_TARGET, f">= {SPEED_TARGET:g}x"),
         (f"CPU-time ratio python / kinelab (user + system): {cpu_ratio:.1f}x", cpu_ratio >= CPU_TARGET,
@@ -368,6 +395,9 @@ def main():
                              "default: beside --kinelab)")
     parser.add_argument("--work", type=pathlib.Path, help="work folder (default: a temporary one, removed)")
     parser.add_argument("--repeat", type=int, default=3)
+    parser.add_argument("--idle-start", type=float, default=3.0,
+                        help="after each repetition, run kinelab once more after this many seconds idle and "
+                             "report its times beside the targets (0: not)")
     parser.add_argument("--frames-a", type=int, default=40000, help="cam_a frames (cam_b: half)")
     parser.add_argument("--variant", choices=("project", "lab", "both"), default="both",
                         help="the project's capture, the lab-like one, or both (default)")
