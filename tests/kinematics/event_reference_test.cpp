@@ -67,3 +67,52 @@ TEST(EventReference, RefusesWhatDoesNotParse) {
   }
   EXPECT_THROW(km::event_reference_param(kinelab::Value(3.0), "values", "x"), kinelab::ParamError);
 }
+
+// Event times: [label:]<reference>[±seconds], the grammar render.*, metric and report
+// plugins share (kinelab/math/event_reference.hpp).
+TEST(EventTime, LabelReferenceAndOffsetAreReadApart) {
+  const auto t = km::parse_event_time("right:touchdown#2-0.05");
+  EXPECT_EQ(t.label, "right");
+  EXPECT_EQ(t.reference.text(), "touchdown#2");
+  EXPECT_DOUBLE_EQ(t.offset_s, -0.05);
+  EXPECT_EQ(t.text(), "right:touchdown#2-0.05");
+
+  const auto chain = km::parse_event_time(" touchdown before takeoff +0.4 ");
+  EXPECT_EQ(chain.label, "");
+  EXPECT_EQ(chain.reference.text(), "touchdown before takeoff");
+  EXPECT_DOUBLE_EQ(chain.offset_s, 0.4);
+  EXPECT_EQ(chain.text(), "touchdown before takeoff+0.4");
+
+  EXPECT_EQ(km::parse_event_time("takeoff").text(), "takeoff");
+  EXPECT_DOUBLE_EQ(km::parse_event_time("takeoff+1e-3").offset_s, 0.001);
+  // A '+' or '-' not followed by a whole finite number belongs to the name.
+  EXPECT_EQ(km::parse_event_time("toe-off").reference.name, "toe-off");
+  EXPECT_EQ(km::parse_event_time("toe-off-0.1").reference.name, "toe-off");
+  EXPECT_DOUBLE_EQ(km::parse_event_time("toe-off-0.1").offset_s, -0.1);
+  EXPECT_EQ(km::parse_event_time("takeoff-0.2x").reference.name, "takeoff-0.2x");
+  EXPECT_EQ(km::parse_event_time("takeoff-inf").reference.name, "takeoff-inf");
+  EXPECT_EQ(km::parse_event_time("-0.2").reference.name, "-0.2");  // a sign at the start is no offset
+}
+
+TEST(EventTime, ResolvesTheReferencePlusTheOffset) {
+  const auto events = sample_events();
+  auto at = [&](const std::string& text) { return km::resolve_event_time(km::parse_event_time(text), events); };
+  EXPECT_DOUBLE_EQ(*at("takeoff+0.4"), 0.30 + 0.4);
+  EXPECT_DOUBLE_EQ(*at("takeoff#2-0.1"), 0.96 - 0.1);
+  EXPECT_DOUBLE_EQ(*at("right_touchdown after takeoff-0.05"), 0.66 - 0.05);
+  EXPECT_DOUBLE_EQ(*at("left:takeoff"), 0.30);  // the label is the caller's to apply
+  EXPECT_FALSE(at("takeoff#3+0.1").has_value());
+  EXPECT_FALSE(at("landing").has_value());
+}
+
+TEST(EventTime, RefusesWhatDoesNotParse) {
+  for (const char* bad : {"", "  ", "right:", ":takeoff", "a b:takeoff", "takeoff#0+0.1", "touchdown before-0.1",
+                          "right:before takeoff"})
+    EXPECT_THROW(km::parse_event_time(bad), kinelab::Error) << "'" << bad << "'";
+  try {
+    km::parse_event_time("takeoff#x+0.4");
+    ADD_FAILURE();
+  } catch (const kinelab::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("'takeoff#x+0.4'"), std::string::npos) << e.what();  // the whole text
+  }
+}

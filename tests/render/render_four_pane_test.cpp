@@ -198,7 +198,16 @@ TEST_F(RenderFourPane, RefusesBadParams) {
   EXPECT_NE(create_error({}).find("at"), std::string::npos) << create_error({});
   EXPECT_EQ(create_error({{"at", 1.15}}), "(accepted)");
   EXPECT_EQ(create_error({{"at", Value(Value::List{})}}),
-            "at: expected a time in seconds (e.g. 0.5) or an event name (e.g. takeoff, takeoff-0.2)");
+            "at: expected a time in seconds (e.g. 0.5) or an event (e.g. takeoff, takeoff-0.2, takeoff#2, touchdown "
+            "before takeoff)");
+  // Event times of the SDK's grammar: a malformed reference and a label are refused when the
+  // stage is made (validation), naming the parameter.
+  EXPECT_NE(create_error({{"at", "takeoff#0"}}).find("at: event reference 'takeoff#0'"), std::string::npos)
+      << create_error({{"at", "takeoff#0"}});
+  EXPECT_NE(create_error({{"at", "right:takeoff"}}).find("take no label ('right:'); give the event, e.g. takeoff"),
+            std::string::npos)
+      << create_error({{"at", "right:takeoff"}});
+  EXPECT_EQ(create_error({{"at", "touchdown before takeoff+0.05"}}), "(accepted)");
   EXPECT_EQ(create_error({{"at", 1.0}, {"file", "fp.jpg"}}),
             "file: the picture is a PNG: the name must end in .png, got 'fp.jpg'");
   EXPECT_EQ(create_error({{"at", 1.0}, {"size", Value(Value::List{Value(800)})}}),

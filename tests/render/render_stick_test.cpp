@@ -161,6 +161,23 @@ TEST_F(RenderStick, FromAndToAsEventsWithOffsets) {
   EXPECT_NE(run_error({{"from", 5.0}, {"to", 6.0}}).find("outside the trial"), std::string::npos);
 }
 
+// The SDK's event times (kinelab/math/event_reference.hpp): #k counts in the list's (time)
+// order, before/after chains, an offset on either. Two takeoffs: 0.5 and 1.0 s.
+TEST_F(RenderStick, FromAndToAsEventReferences) {
+  auto events = std::make_shared<kinelab::EventList>();
+  events->events = {{"takeoff", 0.5, ""}, {"touchdown", 0.8, ""}, {"takeoff", 1.0, ""}};
+  TestContext ctx(dir_.path());
+  // touchdown before takeoff#2 is 0.8 s; 0.8 - 0.2 ... takeoff#2 + 0.2 = 0.6 .. 1.2 s every 0.05 s: 13 frames.
+  const auto r = run({{"from", "touchdown before takeoff#2-0.2"}, {"to", "takeoff#2+0.2"}, {"interval_s", 0.05},
+                      {"size", size(400, 300)}},
+                     ctx, events);
+  EXPECT_NE(r.artifacts.at(0).description.find("13 frames,"), std::string::npos) << r.artifacts[0].description;
+  // A known name that the reference does not find: no suggestion, the names there are.
+  const std::string missing = run_error({{"from", "takeoff#3"}}, events);
+  EXPECT_NE(missing.find("from: no event 'takeoff#3'; the events input has: takeoff, touchdown"), std::string::npos)
+      << missing;
+}
+
 TEST_F(RenderStick, RefusesBadParamsWithClearMessages) {
   EXPECT_EQ(create_error({{"follow", "left_hipp"}, {"zoom_width_m", 1.0}}),
             "follow: landmark 'left_hipp' is not in body model 'walker' (did you mean 'left_hip'?)");

@@ -54,6 +54,34 @@ TEST(ReportEventTimes, NamesLabelsOccurrencesAndOffsets) {
   EXPECT_DOUBLE_EQ(e.resolve(kinelab::Value("touchdown#2"), "x"), 0.86);  // the left list has two
 }
 
+// The SDK's before/after references (kinelab/math/event_reference.hpp): with a label in that
+// list; without one over both lists merged in time order, so the feet's events can be tied.
+TEST(ReportEventTimes, BeforeAndAfterReferences) {
+  const EventTimes e = two_feet();
+  EXPECT_DOUBLE_EQ(e.resolve(kinelab::Value("right:touchdown after takeoff"), "x"), 0.66);
+  EXPECT_DOUBLE_EQ(e.resolve(kinelab::Value("left:touchdown before takeoff-0.01"), "x"), 0.20 - 0.01);
+  // Merged: the first takeoff is the right foot's (0.08 s), the touchdown after it the left's.
+  EXPECT_DOUBLE_EQ(e.resolve(kinelab::Value("touchdown after takeoff"), "x"), 0.20);
+  EXPECT_DOUBLE_EQ(e.resolve(kinelab::Value("touchdown after takeoff#2+0.1"), "x"), 0.66 + 0.1);  // after 0.30 s
+  try {
+    e.resolve(kinelab::Value("left:touchdown after takeoff#2"), "findings[0].at");  // the left list has one takeoff
+    FAIL();
+  } catch (const kinelab::DataError& x) {
+    EXPECT_NE(std::string(x.what()).find("findings[0].at: no event 'left:touchdown after takeoff#2'; the events inputs "
+                                         "have: left:touchdown#1, left:takeoff#1, left:touchdown#2"),
+              std::string::npos)
+        << x.what();
+  }
+  try {
+    e.resolve(kinelab::Value("touchdown after"), "at");
+    FAIL();
+  } catch (const kinelab::DataError& x) {
+    EXPECT_NE(std::string(x.what()).find("at: event reference 'touchdown after': an event name is missing"),
+              std::string::npos)
+        << x.what();
+  }
+}
+
 TEST(ReportEventTimes, ErrorsNameTheParameterAndWhatThereIs) {
   const EventTimes e = two_feet();
   try {

@@ -103,7 +103,7 @@ class AnimationPlugin final : public kinelab::Plugin {
     static const kinelab::PluginInfo info{
         .name = plugin_name,
         .kind = kinelab::PluginKind::renderer,
-        .version = "1.0.0",
+        .version = "1.1.0",
         .summary = "Every frame of one view with time stamp and frame number: PNG sequence and/or MP4 (ffmpeg)",
         .doc = "The body model's stick links in every frame from `from` to `to`, one picture a frame, seen from a "
                "viewpoint turned `phi_deg` about Y and `theta_deg` about x (the paper's eqs 1-3) or a fixed "

@@ -18,7 +18,7 @@ add_library(kinelab_render_draw STATIC
 set_target_properties(kinelab_render_draw PROPERTIES
   POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_include_directories(kinelab_render_draw PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(kinelab_render_draw PUBLIC kinelab::render kinelab::sdk ${VTK_LIBRARIES} X11::X11 PNG::PNG ZLIB::ZLIB)
+target_link_libraries(kinelab_render_draw PUBLIC kinelab::render kinelab::sdk kinelab::toolkit ${VTK_LIBRARIES} X11::X11 PNG::PNG ZLIB::ZLIB)
 if(TARGET kinelab_warnings)
   target_link_libraries(kinelab_render_draw PRIVATE kinelab_warnings)
 endif()

@@ -1,9 +1,7 @@
 #include "time_bound.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
-#include <system_error>
 #include <vector>
 
 #include <kinelab/error.hpp>
@@ -12,27 +10,6 @@
 #include <kinelab/value.hpp>
 
 namespace kinelab_draw {
-
-namespace {
-
-// "takeoff", "takeoff-0.2", "touchdown+0.15": the event and its offset. A name that itself
-// ends in "-<number>" is read as name and offset; event names of the stock plugins do not.
-TimeBound parse_event_bound(const std::string& text) {
-  TimeBound b;
-  b.event = text;
-  const auto sign = text.find_last_of("+-");
-  if (sign == std::string::npos || sign == 0) return b;
-  double offset = 0.0;
-  const char* first = text.data() + sign + 1;
-  const char* last = text.data() + text.size();
-  const auto r = std::from_chars(first, last, offset);
-  if (r.ec != std::errc() || r.ptr != last || first == last) return b;
-  b.event = text.substr(0, sign);
-  b.offset_s = text[sign] == '-' ? -offset : offset;
-  return b;
-}
-
-}  // namespace
 
 std::string TimeBound::text(const std::string& fallback) const {
   if (time_s) return kinelab::number_text(*time_s) + " s";
@@ -46,10 +23,31 @@ TimeBound parse_time_bound(const kinelab::Params& params, const std::string& nam
   const kinelab::Value& v = params.value(name);
   if (v.is_number()) {
     if (!std::isfinite(v.as_number())) throw kinelab::ParamError(name, "the time must be a finite number of seconds");
-    return TimeBound{v.as_number(), "", 0.0};
+    TimeBound b;
+    b.time_s = v.as_number();
+    return b;
   }
-  if (v.is_string() && !v.as_string().empty()) return parse_event_bound(v.as_string());
-  throw kinelab::ParamError(name, "expected a time in seconds (e.g. 0.5) or an event name (e.g. takeoff, takeoff-0.2)");
+  if (v.is_string() && !v.as_string().empty()) {
+    kinelab::math::EventTime t;
+    try {
+      t = kinelab::math::parse_event_time(v.as_string());
+    } catch (const kinelab::ParamError&) {
+      throw;
+    } catch (const kinelab::Error& e) {
+      throw kinelab::ParamError(name, e.what());
+    }
+    if (!t.label.empty())
+      throw kinelab::ParamError(name, "'" + v.as_string() + "': a renderer's events are one list, so its event times "
+                                      "take no label ('" + t.label + ":'); give the event, e.g. " +
+                                      t.reference.text());
+    TimeBound b;
+    b.event = t.reference.text();
+    b.offset_s = t.offset_s;
+    b.reference = std::move(t.reference);
+    return b;
+  }
+  throw kinelab::ParamError(name, "expected a time in seconds (e.g. 0.5) or an event (e.g. takeoff, takeoff-0.2, "
+                                  "takeoff#2, touchdown before takeoff)");
 }
 
 double resolve_time_bound(const TimeBound& bound, const std::string& param, double fallback_s,
@@ -59,14 +57,15 @@ double resolve_time_bound(const TimeBound& bound, const std::string& param, doub
   if (!events)
     throw kinelab::DataError(param + ": '" + bound.event + "' is an event name, but no events input is "
                              "connected: give `inputs: {points: <stage>, events: <events stage>}` or a time in s");
-  std::vector<std::string> names;
-  for (const auto& e : events->events) {
-    if (e.name == bound.event) return e.time_s + bound.offset_s;
-    if (std::find(names.begin(), names.end(), e.name) == names.end()) names.push_back(e.name);
-  }
+  if (const auto e = kinelab::math::resolve_event(bound.reference, events->events)) return e->time_s + bound.offset_s;
+  const std::vector<std::string> names = kinelab::math::event_names(events->events);
   std::string known;
   for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
-  throw kinelab::DataError(param + ": no event '" + bound.event + "'" + kinelab::did_you_mean(bound.event, names) +
+  // A name the list lacks gets a suggestion; a known name that the reference does not find
+  // (takeoff#3, landing after takeoff) is told apart by the list of names.
+  const bool known_name = std::find(names.begin(), names.end(), bound.reference.name) != names.end();
+  throw kinelab::DataError(param + ": no event '" + bound.event + "'" +
+                           (known_name ? std::string() : kinelab::did_you_mean(bound.reference.name, names)) +
                            "; the events input has: " + (known.empty() ? "none" : known));
 }
 

@@ -31,8 +31,9 @@ std::vector<ParamSpec> view_and_window_param_specs() {
           .unit("deg").range(-90, 90).def(-45.0),
       ParamSpec::choice("plane", "A fixed plane instead of phi_deg/theta_deg (it overrides them)",
                         {"sagittal", "frontal", "transverse"}),
-      ParamSpec::any("from", "Start: a time in s, or an event name with an optional offset in s "
-                             "(takeoff, takeoff-0.2; needs the events input); default the first frame")
+      ParamSpec::any("from", "Start: a time in s, or an event with an optional offset in s "
+                             "(takeoff, takeoff-0.2, takeoff#2, touchdown before takeoff+0.1: docs/config.md#event-times; "
+                             "needs the events input); default the first frame")
           .unit("s"),
       ParamSpec::any("to", "End, as `from`; default the last frame").unit("s"),
   };

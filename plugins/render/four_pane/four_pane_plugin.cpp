@@ -78,10 +78,10 @@ class FourPanePlugin final : public kinelab::Plugin {
     static const kinelab::PluginInfo info{
         .name = plugin_name,
         .kind = kinelab::PluginKind::renderer,
-        .version = "1.0.0",
+        .version = "1.1.0",
         .summary = "One instant in the three planes and a free view, one image, PNG and SVG (paper Fig. 9)",
         .doc = "The body model's stick links at the instant `at` (a time in s or, with an `events` input, an "
-               "event name with an optional offset: `takeoff`, `takeoff+0.04`), in four panes: the sagittal "
+               "event with an optional offset: `takeoff`, `takeoff+0.04`, `touchdown before takeoff`; docs/config.md#event-times), in four panes: the sagittal "
                "(top left), frontal (top right) and transverse (bottom left) planes and a free view turned "
                "`phi_deg` about Y and `theta_deg` about x (paper eqs 1-3; bottom right). Every pane has the same "
                "scale, `width_m` metres across (default: the widest fit of the figure), its title, ticks and "
@@ -90,7 +90,7 @@ class FourPanePlugin final : public kinelab::Plugin {
                "another. Drawn offscreen with VTK: needs an X server (run under `xvfb-run -a`); without one the "
                "stage fails with that advice. `svg: true` also writes `<file stem>.svg`, lines and text as SVG "
                "elements. The `events` input takes several event lists (e.g. each foot's contacts), merged in "
-               "time order; an event name in `at` means its first occurrence in time. Every event of the trial "
+               "time order; an event name in `at` means its first occurrence in time, `#k` the k-th. Every event of the trial "
                "is marked where it happened (a dot at its landmark at its own instant, the side's colour, name "
                "and time) in each pane that shows that place; the artifact's description lists them. `zoom_centres` "
                "with `width_m` puts each pane's centre at a given lab point (the viewer's saved four panes). "

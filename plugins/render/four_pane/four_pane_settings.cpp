@@ -13,8 +13,9 @@ using kinelab::Value;
 
 std::vector<ParamSpec> four_pane_param_specs() {
   return {
-      ParamSpec::any("at", "The instant drawn: a time in s, or an event name with an optional offset in s "
-                           "(takeoff, takeoff+0.04; needs the events input)")
+      ParamSpec::any("at", "The instant drawn: a time in s, or an event with an optional offset in s "
+                           "(takeoff, takeoff+0.04, takeoff#2, touchdown before takeoff: docs/config.md#event-times; "
+                           "needs the events input)")
           .unit("s").required(),
       ParamSpec::number("phi_deg", "The free view (fourth pane) turned left-right about Y (paper eq. 1)")
           .unit("deg").range(-360, 360).def(45.0),

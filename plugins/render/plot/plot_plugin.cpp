@@ -69,11 +69,11 @@ class PlotPlugin final : public kinelab::Plugin {
     static const kinelab::PluginInfo info{
         .name = plugin_name,
         .kind = kinelab::PluginKind::renderer,
-        .version = "1.0.0",
+        .version = "1.1.0",
         .summary = "Named time series against time as a line chart, PNG and SVG (paper Figs 11 and 12)",
         .doc = "The `series` (names, from any series inputs; several per plot, each in its own colour and in "
-               "the legend) against time from `from` to `to` (times in s or, with an `events` input, event names "
-               "with an optional offset), with the value axis titled by the series' names and units (or "
+               "the legend) against time from `from` to `to` (times in s or, with an `events` input, events "
+               "with an optional offset, docs/config.md#event-times), with the value axis titled by the series' names and units (or "
                "`y_label`) and fixed to `y_range` when given (the paper's degree ranges). A missing sample (NaN) "
                "leaves a gap in its line. The `events` input takes several event lists (e.g. each foot's "
                "contacts), merged in time order. Events in the window (all, or those named in `events`) are dashed "

@@ -19,8 +19,9 @@ std::vector<ParamSpec> plot_param_specs() {
       ParamSpec::string("title", "Title; default: the trial (series meta trial or source_file, else the stage id) and the series").def(""),
       ParamSpec::string("x_label", "Title of the time axis").def("time (s)"),
       ParamSpec::string("y_label", "Title of the value axis; default: the series' names with their units").def(""),
-      ParamSpec::any("from", "Start of the plotted window: a time in s, or an event name with an optional offset "
-                             "(takeoff-0.1; needs the events input); default the first sample")
+      ParamSpec::any("from", "Start of the plotted window: a time in s, or an event with an optional offset "
+                             "(takeoff-0.1, touchdown before takeoff: docs/config.md#event-times; needs the events "
+                             "input); default the first sample")
           .unit("s"),
       ParamSpec::any("to", "End of the window, as `from`; default the last sample").unit("s"),
       ParamSpec::number_list("y_range", "Fixed value axis [low, high] (e.g. the paper's degree range); "

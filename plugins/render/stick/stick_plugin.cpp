@@ -79,7 +79,7 @@ class StickPlugin final : public kinelab::Plugin {
     static const kinelab::PluginInfo info{
         .name = plugin_name,
         .kind = kinelab::PluginKind::renderer,
-        .version = "1.0.0",
+        .version = "1.1.0",
         .summary = "Stroboscopic stick pictures of one view, PNG and SVG (paper Figs 8 and 10)",
         .doc = "The body model's stick links in every frame from `from` to `to`, one every `interval_s` "
                "(floor((to - from) / interval_s) + 1 frames), superimposed in one picture seen from a viewpoint "
@@ -92,12 +92,12 @@ class StickPlugin final : public kinelab::Plugin {
                "`zoom_centre` or on the mean position "
                "of the `follow` landmark with `zoom_width_m` (Fig. 10). Every line is projected, zoomed and "
                "clipped to the pane (Cohen-Sutherland) before it is drawn. `from`/`to` are times in s or, with "
-               "an `events` input, event names with an optional offset (`takeoff-0.2`). Drawn offscreen with "
+               "an `events` input, events with an optional offset (`takeoff-0.2`, `touchdown before takeoff#2`; docs/config.md#event-times). Drawn offscreen with "
                "VTK: needs an X server (run under `xvfb-run -a`); without one the stage fails with that advice. "
                "`svg: true` also writes `<file stem>.svg`, with lines and text as SVG elements. "
                "The `events` input takes several event lists (e.g. each foot's contacts: "
                "`events: [contacts, contacts_right]`), merged in time order; an event name in `from`/`to` means its "
-               "first occurrence in time. Every event in the window is marked by a dot at its landmark (the "
+               "first occurrence in time, `#k` the k-th. Every event in the window is marked by a dot at its landmark (the "
                "list's meta `landmark`, which events.detect sets; else the lowest landmark) in the frame nearest "
                "it, in the side's colour, labelled with name and time; the artifact's description lists them.",
         .inputs = {{"points", kinelab::DataKind::points3d, kinelab::Multiplicity::one, "3D landmarks"},

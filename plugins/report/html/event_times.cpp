@@ -1,53 +1,19 @@
 #include "event_times.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <map>
 
 #include <kinelab/error.hpp>
+#include <kinelab/math/event_reference.hpp>
 #include <kinelab/suggest.hpp>
 
 namespace kinelab_report {
 namespace {
 
-struct Parsed {
-  std::string label;
-  std::string name;
-  int occurrence = 1;
-  double offset_s = 0.0;
-};
-
-bool read_number(std::string_view text, double& out) {
-  const auto r = std::from_chars(text.data(), text.data() + text.size(), out);
-  return r.ec == std::errc() && r.ptr == text.data() + text.size() && !text.empty();
-}
-
-Parsed parse(const std::string& text, const std::string& where) {
-  Parsed p;
-  std::string rest = text;
-  // The offset: the last '+' or '-' followed by a number (event names hold neither).
-  if (const auto sign = rest.find_last_of("+-"); sign != std::string::npos && sign > 0) {
-    double offset = 0.0;
-    if (!read_number(std::string_view(rest).substr(sign + 1), offset))
-      throw kinelab::DataError(where + ": '" + text + "': expected a number of seconds after '" + rest[sign] + "'");
-    p.offset_s = rest[sign] == '-' ? -offset : offset;
-    rest.resize(sign);
-  }
-  if (const auto hash = rest.find('#'); hash != std::string::npos) {
-    double k = 0.0;
-    if (!read_number(std::string_view(rest).substr(hash + 1), k) || k < 1 || k != std::floor(k))
-      throw kinelab::DataError(where + ": '" + text + "': the occurrence after '#' must be 1, 2, ...");
-    p.occurrence = static_cast<int>(k);
-    rest.resize(hash);
-  }
-  if (const auto colon = rest.find(':'); colon != std::string::npos) {
-    p.label = rest.substr(0, colon);
-    rest.erase(0, colon + 1);
-  }
-  p.name = rest;
-  if (p.name.empty()) throw kinelab::DataError(where + ": '" + text + "' names no event");
-  return p;
+std::vector<kinelab::Event> in_time_order(std::vector<kinelab::Event> events) {
+  std::stable_sort(events.begin(), events.end(), [](const auto& a, const auto& b) { return a.time_s < b.time_s; });
+  return events;
 }
 
 }  // namespace
@@ -62,21 +28,33 @@ double EventTimes::resolve(const kinelab::Value& when, const std::string& where)
   }
   if (!when.is_string())
     throw kinelab::DataError(where + ": expected a time in s or an event (takeoff, takeoff+0.4, right:touchdown#2)");
-  const Parsed p = parse(when.as_string(), where);
+  namespace km = kinelab::math;
+  km::EventTime p;
+  try {
+    p = km::parse_event_time(when.as_string());
+  } catch (const kinelab::Error& e) {
+    throw kinelab::DataError(where + ": " + e.what());
+  }
+  const bool plain = p.reference.relation == km::EventReference::Relation::none;
   bool label_found = p.label.empty();
+  std::vector<const kinelab::EventList*> chosen;
   for (std::size_t i = 0; i < lists_.size(); ++i) {
     const std::string label = i < labels_.size() ? labels_[i] : std::string();
     if (!p.label.empty() && label != p.label) continue;
     label_found = true;
-    std::vector<double> times;
-    for (const auto& e : lists_[i]->events)
-      if (e.name == p.name) times.push_back(e.time_s);
-    std::sort(times.begin(), times.end());
-    if (static_cast<int>(times.size()) >= p.occurrence) return times[p.occurrence - 1] + p.offset_s;
+    chosen.push_back(lists_[i].get());
+    // Without a label a plain name (takeoff, takeoff#2) is looked for list by list, in input
+    // order; with one, in that list.
+    if (plain)
+      if (const auto t = km::resolve_event_time(p, in_time_order(lists_[i]->events))) return *t;
   }
   if (!label_found)
     throw kinelab::DataError(where + ": no events input labelled '" + p.label + "'" +
                              kinelab::did_you_mean(p.label, labels_) + " (the `event_labels` parameter names them)");
+  // A before/after reference: over the chosen lists' events merged in time order, so it can
+  // tie one foot's events to the other's.
+  if (!plain)
+    if (const auto t = km::resolve_event_time(p, km::merged_events(chosen))) return *t;
   std::vector<std::string> known;
   for (const auto& n : all()) known.push_back(n.text);
   std::string list;

@@ -1,8 +1,10 @@
 #pragma once
-// Times a report's findings are checked at: seconds, or an event with an optional list
-// label, occurrence and offset: "takeoff", "takeoff+0.4", "right:touchdown#2-0.05".
+// Times a report's findings are checked at: seconds, or an event time of the SDK's grammar
+// (kinelab/math/event_reference.hpp): "takeoff", "takeoff+0.4", "right:touchdown#2-0.05",
+// "right:touchdown after takeoff".
 //   label   the name the `event_labels` parameter gives one events input (in input order);
-//           without it every list is searched, in input order
+//           without it a plain name is looked for list by list, in input order, and a
+//           before/after reference over every list's events merged in time order
 //   #k      the k-th event of that name in the list (1-based, time order); default the first
 //   ±s      seconds added to the event's time
 #include <memory>

@@ -67,7 +67,7 @@ class ReportPlugin final : public kinelab::Plugin {
     static const kinelab::PluginInfo info{
         .name = "report.html",
         .kind = kinelab::PluginKind::exporter,
-        .version = "1.0.0",
+        .version = "1.1.0",
         .summary = "A run's report: report.md and one self-contained report.html (findings, measures, quality, "
                    "figures, interactive stick view)",
         .doc =
@@ -87,7 +87,7 @@ class ReportPlugin final : public kinelab::Plugin {
             "projection, φ/θ sliders, play and step, events on the time line; links and side colours from the body "
             "model), and the `figures` (default: every PNG earlier stages wrote, and every SVG without a PNG twin). "
             "Times are seconds or events: `takeoff`, `takeoff+0.4`, `right:touchdown#2` (label from `event_labels`, "
-            "the 2nd touchdown of that list). Give the stages whose figures it embeds under `after:` "
+            "the 2nd touchdown of that list), `right:touchdown after takeoff` (docs/config.md#event-times). Give the stages whose figures it embeds under `after:` "
             "(docs/config.md) so they run first. docs/hurdling.md walks through the stock report.",
         .inputs = {{"points", DataKind::points3d, Multiplicity::optional, "3D points: stick view, truth error"},
                    {"reconstruction", DataKind::points3d, Multiplicity::optional,

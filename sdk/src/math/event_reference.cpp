@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -67,6 +69,49 @@ EventReference event_reference_param(const Value& value, const std::string& para
   } catch (const Error& e) {
     throw ParamError(param, key, e.what());
   }
+}
+
+EventTime parse_event_time(const std::string& text) {
+  EventTime t;
+  std::string rest = text;
+  while (!rest.empty() && std::isspace(static_cast<unsigned char>(rest.back()))) rest.pop_back();
+  // The offset: the first '+' or '-' (not at the start) after which the rest is a finite
+  // number: "takeoff+1e-3", "toe-off-0.1". Anything else ("toe-off") belongs to the name.
+  for (std::size_t sign = 1; sign < rest.size(); ++sign) {
+    if (rest[sign] != '+' && rest[sign] != '-') continue;
+    const char* first = rest.data() + sign + 1;
+    const char* last = rest.data() + rest.size();
+    double offset = 0.0;
+    const auto r = std::from_chars(first, last, offset);
+    if (r.ec != std::errc() || r.ptr != last || first == last || !std::isfinite(offset)) continue;
+    t.offset_s = rest[sign] == '-' ? -offset : offset;
+    rest.resize(sign);
+    break;
+  }
+  if (const auto colon = rest.find(':'); colon != std::string::npos) {
+    const auto label = words_of(rest.substr(0, colon));
+    if (label.size() != 1) throw Error("event time '" + text + "': expected one label before ':' (right:touchdown)");
+    t.label = label.front();
+    rest.erase(0, colon + 1);
+  }
+  const auto words = words_of(rest);
+  if (words.empty()) throw Error("event time '" + text + "' names no event");
+  t.reference = parse_words(words, 0, text);
+  return t;
+}
+
+std::string EventTime::text() const {
+  std::string t = (label.empty() ? "" : label + ":") + reference.text();
+  if (offset_s == 0.0) return t;
+  char number[64];
+  std::snprintf(number, sizeof number, "%.15g", std::abs(offset_s));
+  return t + (offset_s < 0 ? "-" : "+") + number;
+}
+
+std::optional<double> resolve_event_time(const EventTime& t, const std::vector<Event>& events) {
+  const auto e = resolve_event(t.reference, events);
+  if (!e) return std::nullopt;
+  return e->time_s + t.offset_s;
 }
 
 std::vector<Event> merged_events(const std::vector<const EventList*>& lists) {

@@ -47,6 +47,36 @@ KINELAB_TOOLKIT_EXPORT EventReference event_reference_param(const Value& value, 
 /// Every event of `lists`, in time order (stable: equal times keep list order).
 KINELAB_TOOLKIT_EXPORT std::vector<Event> merged_events(const std::vector<const EventList*>& lists);
 
+/// A time a config gives by an event: `[label:]<reference>[+seconds|-seconds]`, e.g.
+///
+///     takeoff+0.4                        0.4 s after the first takeoff
+///     touchdown before takeoff-0.05      50 ms before the last touchdown before it
+///     right:touchdown#2                  the second touchdown of the list labelled right
+///
+/// <reference> is an event reference as above. The offset is what follows the first '+' or
+/// '-' (not the first character) after which the rest is a finite number: a name such as
+/// toe-off keeps its '-' ("toe-off-0.1" is toe-off, −0.1 s), but a name that itself ends in
+/// "-<number>" is read as a name and an offset. The label is what precedes the first ':'. What a label names (one of several events inputs) is the
+/// plugin's to say: render.* and metric plugins merge their lists and take none; the
+/// report's `event_labels` name its inputs.
+struct KINELAB_TOOLKIT_EXPORT EventTime {
+  std::string label;            ///< "" when none is given
+  EventReference reference;     ///< the event
+  double offset_s = 0.0;        ///< added to the event's time, s
+
+  /// Normalised, as parse_event_time reads it back: "right:touchdown#2-0.05".
+  std::string text() const;
+};
+
+/// Parses `text` (grammar above). Throws kinelab::Error saying what is wrong (what
+/// parse_event_reference refuses, an empty label, a '+'/'-' followed by a number and more).
+KINELAB_TOOLKIT_EXPORT EventTime parse_event_time(const std::string& text);
+
+/// The time `t` names among `events` (in time order): its reference's event plus the
+/// offset, or nullopt when the reference finds no event. The label is not looked at: the
+/// caller picks the events the label names.
+KINELAB_TOOLKIT_EXPORT std::optional<double> resolve_event_time(const EventTime& t, const std::vector<Event>& events);
+
 /// The event `ref` names among `events` (in time order), or nullopt when there is none.
 KINELAB_TOOLKIT_EXPORT std::optional<Event> resolve_event(const EventReference& ref, const std::vector<Event>& events);
 
