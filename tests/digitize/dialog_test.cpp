@@ -56,6 +56,7 @@ std::shared_ptr<kinelab::test::FileDialogAnswer> through_dialog(MainWindow& w, Q
   auto answer = answer_next_file_dialog(QString::fromStdString(path.string()));
   QTest::keyClick(&w, key, mods);
   QApplication::setActiveWindow(&w);  // back from the dialog (Xvfb has no window manager to do it)
+  EXPECT_TRUE(answer->unexpected.isEmpty()) << answer->unexpected.join("; ").toStdString();
   return answer;
 }
 

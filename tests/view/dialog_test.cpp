@@ -32,6 +32,7 @@ std::shared_ptr<kinelab::test::FileDialogAnswer> through_dialog(MainWindow& w, i
   auto answer = answer_next_file_dialog(q(path));
   QTest::keyClick(&w, static_cast<Qt::Key>(key), mods);
   EXPECT_TRUE(kinelab_view_test::show_active(w));
+  EXPECT_TRUE(answer->unexpected.isEmpty()) << answer->unexpected.join("; ").toStdString();
   return answer;
 }
 
