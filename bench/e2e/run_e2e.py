@@ -276,15 +276,18 @@ def run_variant(name, variant, args, kinelab, work, capture, params, env, machin
     runs = {"kinelab": [], "python": []}
     steps = {"kinelab": [], "python": []}
     idle_runs = []
+
+    def kinelab_cmd(out):
+        cmd = [str(kinelab), "run", str(capture / variant["yaml"]), "--out", str(out)]
+        return cmd + ["--threads", str(args.threads)] if args.threads else cmd
+
     load_before = os.getloadavg()[0]
     for i in range(args.repeat):
         for who in ("kinelab", "python"):
             out = work / f"{name}_{who}_out"
             shutil.rmtree(out, ignore_errors=True)
             if who == "kinelab":
-                cmd = [str(kinelab), "run", str(capture / variant["yaml"]), "--out", str(out)]
-                if args.threads:
-                    cmd += ["--threads", str(args.threads)]
+                cmd = kinelab_cmd(out)
             else:
                 cmd = [PYTHON, str(HERE / "pipeline_numpy.py"), str(capture), str(out)] + variant["peer_args"]
             run = timed(cmd, work / f"{name}_{who}_{i + 1}.log", env)
@@ -301,10 +304,7 @@ def run_variant(name, variant, args, kinelab, work, capture, params, env, machin
             out = work / f"{name}_kinelab_idle_out"
             shutil.rmtree(out, ignore_errors=True)
             time.sleep(args.idle_start)
-            cmd = [str(kinelab), "run", str(capture / variant["yaml"]), "--out", str(out)]
-            if args.threads:
-                cmd += ["--threads", str(args.threads)]
-            run = timed(cmd, work / f"{name}_kinelab_idle_{i + 1}.log", env)
+            run = timed(kinelab_cmd(out), work / f"{name}_kinelab_idle_{i + 1}.log", env)
             idle_runs.append(run)
             print(f"{name} run {i + 1}/{args.repeat} kinelab, started after {args.idle_start:g} s idle: wall "
                   f"{run['wall']:7.3f} s  user {run['user']:6.3f} s  system {run['system']:6.3f} s", flush=True)

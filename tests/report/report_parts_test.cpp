@@ -32,6 +32,16 @@ EventTimes two_feet() {
                     {"left", "right"});
 }
 
+// The DataError message of resolving `when` at `where`, or "(resolved)".
+std::string resolve_error(const EventTimes& e, const char* when, const std::string& where) {
+  try {
+    e.resolve(kinelab::Value(when), where);
+  } catch (const kinelab::DataError& x) {
+    return x.what();
+  }
+  return "(resolved)";
+}
+
 // A series on 100 Hz from t = -0.1 s: value = 10 t + 1 (so linear interpolation is exact).
 std::shared_ptr<const kinelab::SeriesSet> linear_series() {
   auto s = std::make_shared<kinelab::SeriesSet>();
@@ -63,41 +73,24 @@ TEST(ReportEventTimes, BeforeAndAfterReferences) {
   // Merged: the first takeoff is the right foot's (0.08 s), the touchdown after it the left's.
   EXPECT_DOUBLE_EQ(e.resolve(kinelab::Value("touchdown after takeoff"), "x"), 0.20);
   EXPECT_DOUBLE_EQ(e.resolve(kinelab::Value("touchdown after takeoff#2+0.1"), "x"), 0.66 + 0.1);  // after 0.30 s
-  try {
-    e.resolve(kinelab::Value("left:touchdown after takeoff#2"), "findings[0].at");  // the left list has one takeoff
-    FAIL();
-  } catch (const kinelab::DataError& x) {
-    EXPECT_NE(std::string(x.what()).find("findings[0].at: no event 'left:touchdown after takeoff#2'; the events inputs "
-                                         "have: left:touchdown#1, left:takeoff#1, left:touchdown#2"),
-              std::string::npos)
-        << x.what();
-  }
-  try {
-    e.resolve(kinelab::Value("touchdown after"), "at");
-    FAIL();
-  } catch (const kinelab::DataError& x) {
-    EXPECT_NE(std::string(x.what()).find("at: event reference 'touchdown after': an event name is missing"),
-              std::string::npos)
-        << x.what();
-  }
+  // The left list has one takeoff.
+  const std::string none = resolve_error(e, "left:touchdown after takeoff#2", "findings[0].at");
+  EXPECT_NE(none.find("findings[0].at: no event 'left:touchdown after takeoff#2'; the events inputs have: "
+                      "left:touchdown#1, left:takeoff#1, left:touchdown#2"),
+            std::string::npos)
+      << none;
+  const std::string malformed = resolve_error(e, "touchdown after", "at");
+  EXPECT_NE(malformed.find("at: event reference 'touchdown after': an event name is missing"), std::string::npos)
+      << malformed;
 }
 
 TEST(ReportEventTimes, ErrorsNameTheParameterAndWhatThereIs) {
   const EventTimes e = two_feet();
-  try {
-    e.resolve(kinelab::Value("rigth:touchdown"), "findings[2].to");
-    FAIL();
-  } catch (const kinelab::DataError& x) {
-    EXPECT_NE(std::string(x.what()).find("findings[2].to: no events input labelled 'rigth' (did you mean 'right'?)"),
-              std::string::npos)
-        << x.what();
-  }
-  try {
-    e.resolve(kinelab::Value("right:touchdown#3"), "at");
-    FAIL();
-  } catch (const kinelab::DataError& x) {
-    EXPECT_NE(std::string(x.what()).find("right:touchdown#2"), std::string::npos) << x.what();  // the list of events
-  }
+  const std::string label = resolve_error(e, "rigth:touchdown", "findings[2].to");
+  EXPECT_NE(label.find("findings[2].to: no events input labelled 'rigth' (did you mean 'right'?)"), std::string::npos)
+      << label;
+  const std::string third = resolve_error(e, "right:touchdown#3", "at");
+  EXPECT_NE(third.find("right:touchdown#2"), std::string::npos) << third;  // the list of events
   EXPECT_THROW(e.resolve(kinelab::Value("takeoff#0"), "at"), kinelab::DataError);
   EXPECT_THROW(e.resolve(kinelab::Value("takeoff+x"), "at"), kinelab::DataError);
   EXPECT_THROW(e.resolve(kinelab::Value(true), "at"), kinelab::DataError);

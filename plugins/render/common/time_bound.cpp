@@ -31,8 +31,6 @@ TimeBound parse_time_bound(const kinelab::Params& params, const std::string& nam
     kinelab::math::EventTime t;
     try {
       t = kinelab::math::parse_event_time(v.as_string());
-    } catch (const kinelab::ParamError&) {
-      throw;
     } catch (const kinelab::Error& e) {
       throw kinelab::ParamError(name, e.what());
     }

@@ -1,6 +1,5 @@
 #include "event_times.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -9,14 +8,6 @@
 #include <kinelab/suggest.hpp>
 
 namespace kinelab_report {
-namespace {
-
-std::vector<kinelab::Event> in_time_order(std::vector<kinelab::Event> events) {
-  std::stable_sort(events.begin(), events.end(), [](const auto& a, const auto& b) { return a.time_s < b.time_s; });
-  return events;
-}
-
-}  // namespace
 
 EventTimes::EventTimes(std::vector<std::shared_ptr<const kinelab::EventList>> lists, std::vector<std::string> labels)
     : lists_(std::move(lists)), labels_(std::move(labels)) {}
@@ -46,7 +37,7 @@ double EventTimes::resolve(const kinelab::Value& when, const std::string& where)
     // Without a label a plain name (takeoff, takeoff#2) is looked for list by list, in input
     // order; with one, in that list.
     if (plain)
-      if (const auto t = km::resolve_event_time(p, in_time_order(lists_[i]->events))) return *t;
+      if (const auto t = km::resolve_event_time(p, km::merged_events({lists_[i].get()}))) return *t;
   }
   if (!label_found)
     throw kinelab::DataError(where + ": no events input labelled '" + p.label + "'" +
@@ -67,10 +58,8 @@ std::vector<EventTimes::Named> EventTimes::all() const {
   std::vector<Named> out;
   for (std::size_t i = 0; i < lists_.size(); ++i) {
     const std::string label = i < labels_.size() ? labels_[i] + ":" : std::string();
-    std::vector<kinelab::Event> sorted = lists_[i]->events;
-    std::stable_sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.time_s < b.time_s; });
     std::map<std::string, int> seen;
-    for (const auto& e : sorted)
+    for (const auto& e : kinelab::math::merged_events({lists_[i].get()}))  // in time order
       out.push_back({label + e.name + "#" + std::to_string(++seen[e.name]), e.name, e.time_s});
   }
   return out;

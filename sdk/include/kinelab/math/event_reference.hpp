@@ -68,8 +68,8 @@ struct KINELAB_TOOLKIT_EXPORT EventTime {
   std::string text() const;
 };
 
-/// Parses `text` (grammar above). Throws kinelab::Error saying what is wrong (what
-/// parse_event_reference refuses, an empty label, a '+'/'-' followed by a number and more).
+/// Parses `text` (grammar above). Throws kinelab::Error saying what is wrong: what
+/// parse_event_reference refuses, no event, or other than one word before ':'.
 KINELAB_TOOLKIT_EXPORT EventTime parse_event_time(const std::string& text);
 
 /// The time `t` names among `events` (in time order): its reference's event plus the
